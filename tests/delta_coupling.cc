@@ -165,8 +165,8 @@ main(int argc, char **argv)
       const auto circle = front::circle(Point<2>(2.03, 1.96), 0.7, 400);
       cells.push_back(front::Cell<2>{front::Front<2>(circle),
                                      std::nullopt,
-                                     front::NeoHookean(1.),
-                                     front::NeoHookean(1.)});
+                                     {},
+                                     {}});
       const double                 area = cells[0].membrane.area();
       coupling::CouplingParameters parameters;
       parameters.indicator = method;

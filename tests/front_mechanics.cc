@@ -38,7 +38,7 @@ main()
     {Point<2>(0, 0), Point<2>(2, 0), Point<2>(2, 2), Point<2>(0, 2)});
   std::vector<Tensor<1, 2>> f;
   std::vector<double>       tensions;
-  law.add_nodal_forces(square, f, &tensions);
+  front::add_elastic_forces(square, law, f, &tensions);
   const double T = law.tension(2.);
   ok &= check("corner force (0,0) = (T, T)",
               (f[0] - Tensor<1, 2>({T, T})).norm() < 1e-12);

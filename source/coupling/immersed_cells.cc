@@ -66,6 +66,16 @@ namespace cellfront
                     "this far.",
                     this->prm,
                     Patterns::Double(0.5, 20));
+      add_parameter(
+        "conserve area",
+        conserve_area,
+        "After every step, move the markers of each front along their "
+        "normals by one common distance that restores the front's reference "
+        "area. The fluids are incompressible, but the interpolated velocity "
+        "is divergence-free only to the discretization error, so without "
+        "this a front loses about 0.1-1% of its area over a run "
+        "(doc/capsule_shear.md, 'Area conservation').",
+        this->prm);
       add_parameter("maximum area change",
                     maximum_area_change,
                     "Stop when a front's area differs from its reference area "
@@ -305,6 +315,13 @@ namespace cellfront
                                    "non-finite."));
         }
       set_all_markers(x);
+      if (parameters.conserve_area)
+        for (auto &c : cell_list)
+          {
+            c.membrane.restore_reference_area();
+            if (c.nucleus)
+              c.nucleus->restore_reference_area();
+          }
 
       for (unsigned int i = 0; i < cell_list.size(); ++i)
         {

@@ -1,4 +1,5 @@
 #include <cellfront/core/units.h>
+#include <cellfront/front/bending.h>
 #include <cellfront/front/cell_population.h>
 #include <cellfront/front/initial_shapes.h>
 
@@ -70,15 +71,55 @@ namespace cellfront
                     "Area of the nucleus over that of the cell.",
                     this->prm,
                     Patterns::Double(0.01, 0.95));
+      add_parameter(
+        "membrane law",
+        membrane_law,
+        "Tension T of a membrane segment at stretch eps = l / l_ref. "
+        "neo-Hookean: the source paper's Eq. 12, T = Eh (eps^3 - 1) / "
+        "eps^(3/2), small-strain modulus dT/deps = 3 Eh (the default; use it "
+        "for the paper's scenes). Hookean: T = Eh (eps - 1), modulus Eh, the "
+        "law of Breyiannis & Pozrikidis (2000) and of small-deformation "
+        "theory (use it to compare with them). Skalak: the Skalak law in "
+        "plane strain, T = Eh (1 + C) eps (eps^2 - 1), modulus 2 (1 + C) Eh, "
+        "strain-hardening (for nearly inextensible membranes such as red "
+        "cells'). doc/capsule_shear.md compares them.",
+        this->prm,
+        Patterns::Selection(membrane_law_names()));
+      add_parameter("nucleus membrane law",
+                    nucleus_law,
+                    "The law of the nuclear membrane (same choices); 'same as "
+                    "cell': the membrane law.",
+                    this->prm,
+                    Patterns::Selection("same as cell|"
+                                        + membrane_law_names()));
+      add_parameter("Skalak area dilatation",
+                    skalak_c,
+                    "C of the Skalak law (both membranes).",
+                    this->prm,
+                    Patterns::Double(0));
       add_parameter("membrane stiffness",
                     membrane_stiffness,
-                    "Eh of the cell membrane [uN/m or -].",
+                    "The membrane law's stiffness Eh (E h of the paper, E of "
+                    "B&P, G_s of Skalak) [uN/m or -].",
                     this->prm,
                     Patterns::Double(1e-300));
       add_parameter("nucleus stiffness",
                     nucleus_stiffness,
                     "Eh of the nuclear membrane [uN/m or -]; 0: that of the "
                     "cell membrane.",
+                    this->prm,
+                    Patterns::Double(0));
+      add_parameter("bending rigidity",
+                    bending_rigidity,
+                    "kb of the cell membrane's bending energy kb/2 int "
+                    "(kappa - kappa_ref)^2 ds [1e-18 J = uN/m um^2, or -]; 0: "
+                    "no bending force (nothing is computed). Explicit, so "
+                    "it bounds the time step by about mu0 h^3 / kb.",
+                    this->prm,
+                    Patterns::Double(0));
+      add_parameter("nucleus bending rigidity",
+                    nucleus_bending,
+                    "kb of the nuclear membrane [1e-18 J or -].",
                     this->prm,
                     Patterns::Double(0));
       add_parameter("cytoplasm density",
@@ -134,11 +175,20 @@ namespace cellfront
         return cells;
       const double     L             = units.length_scale;
       const double     R             = radius / L;
-      const double     tension_scale = units.stress_scale * units.length_scale;
-      const NeoHookean membrane_law(membrane_stiffness / tension_scale);
-      const NeoHookean nucleus_law(
-        (nucleus_stiffness > 0 ? nucleus_stiffness : membrane_stiffness)
-        / tension_scale);
+      const double tension_scale = units.stress_scale * units.length_scale;
+      const double bending_scale = tension_scale * L * L;
+      const MembraneMechanics membrane_mechanics{
+        create_membrane_law(membrane_law,
+                            membrane_stiffness / tension_scale,
+                            skalak_c),
+        bending_rigidity / bending_scale};
+      const MembraneMechanics nucleus_mechanics{
+        create_membrane_law(
+          nucleus_law == "same as cell" ? membrane_law : nucleus_law,
+          (nucleus_stiffness > 0 ? nucleus_stiffness : membrane_stiffness)
+            / tension_scale,
+          skalak_c),
+        nucleus_bending / bending_scale};
 
       std::vector<std::vector<Point<dim>>> shapes;
       if (shape == "file")
@@ -172,11 +222,25 @@ namespace cellfront
                              std::lround(n_markers * perimeter_ratio)));
               nucleus_front.emplace(circle(membrane.centroid(), r, n));
             }
-          cells.push_back(
-            Cell<dim>{membrane, nucleus_front, membrane_law, nucleus_law});
+          cells.push_back(Cell<dim>{
+            membrane, nucleus_front, membrane_mechanics, nucleus_mechanics});
         }
       return cells;
     }
+
+    template <int dim>
+    void
+    add_membrane_forces(const Front<dim>            &front,
+                        const MembraneMechanics     &mechanics,
+                        std::vector<Tensor<1, dim>> &forces,
+                        std::vector<double>         *tensions)
+    {
+      add_elastic_forces(front, *mechanics.law, forces, tensions);
+      if (mechanics.bending_rigidity > 0)
+        add_bending_forces(front, mechanics.bending_rigidity, forces);
+    }
+
+
 
     template <int dim>
     void
@@ -188,23 +252,29 @@ namespace cellfront
       forces.clear();
       std::vector<double>         t;
       std::vector<Tensor<1, dim>> f;
-      const auto add = [&](const Front<dim> &front, const NeoHookean &law) {
+      const auto add = [&](const Front<dim>        &front,
+                           const MembraneMechanics &mechanics) {
         f.clear();
-        law.add_nodal_forces(front, f, &t);
+        add_membrane_forces(front, mechanics, f, &t);
         tensions.insert(tensions.end(), t.begin(), t.end());
         forces.insert(forces.end(), f.begin(), f.end());
       };
       for (const auto &cell : cells)
         {
-          add(cell.membrane, cell.membrane_law);
+          add(cell.membrane, cell.membrane_mechanics);
           if (cell.nucleus)
-            add(*cell.nucleus, cell.nucleus_law);
+            add(*cell.nucleus, cell.nucleus_mechanics);
         }
     }
 
 
 
     template class CellPopulation<2>;
+    template void
+    add_membrane_forces(const Front<2> &,
+                        const MembraneMechanics &,
+                        std::vector<Tensor<1, 2>> &,
+                        std::vector<double> *);
     template void
     membrane_forces(const std::vector<Cell<2>> &,
                     std::vector<double> &,

@@ -30,6 +30,9 @@ namespace cellfront
                       ExcMessage("Two consecutive front markers coincide."));
         }
       area_ref = area();
+      theta_ref.resize(x.size());
+      for (unsigned int k = 0; k < x.size(); ++k)
+        theta_ref[k] = turning_angle(k);
     }
 
 
@@ -49,6 +52,52 @@ namespace cellfront
     Front<dim>::segment(const unsigned int k) const
     {
       return x[(k + 1) % x.size()] - x[k];
+    }
+
+
+
+    template <int dim>
+    double
+    Front<dim>::turning_angle(const unsigned int k) const
+    {
+      const Tensor<1, dim> a = segment((k + x.size() - 1) % x.size());
+      const Tensor<1, dim> b = segment(k);
+      return std::atan2(a[0] * b[1] - a[1] * b[0], a * b);
+    }
+
+
+
+    template <int dim>
+    double
+    Front<dim>::restore_reference_area()
+    {
+      // With x_k -> x_k + delta n_k (n_k: unit vertex normal, along
+      // perp(x_{k+1} - x_{k-1}), outward for a counter-clockwise polygon)
+      // the shoelace area is exactly quadratic in delta:
+      // A + a1 delta + a2 delta^2. Take the root nearest zero.
+      const unsigned int          n = x.size();
+      std::vector<Tensor<1, dim>> normal(n);
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          const Tensor<1, dim> chord = x[(k + 1) % n] - x[(k + n - 1) % n];
+          normal[k] = Tensor<1, dim>({chord[1], -chord[0]}) / chord.norm();
+        }
+      const auto cross = [](const Tensor<1, dim> &a, const Tensor<1, dim> &b) {
+        return a[0] * b[1] - a[1] * b[0];
+      };
+      double a1 = 0, a2 = 0;
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          const unsigned int next = (k + 1) % n;
+          a1 += 0.5
+                * (cross(normal[k], x[next]) + cross(x[k], normal[next]));
+          a2 += 0.5 * cross(normal[k], normal[next]);
+        }
+      const double c     = area_ref - area();
+      const double delta = 2. * c / (a1 + std::sqrt(a1 * a1 + 4. * a2 * c));
+      for (unsigned int k = 0; k < n; ++k)
+        x[k] += delta * normal[k];
+      return delta;
     }
 
 

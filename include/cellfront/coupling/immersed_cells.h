@@ -42,6 +42,7 @@ namespace cellfront
       std::string  indicator           = "smoothed distance";
       double       band_margin         = 2.;
       double       maximum_area_change = 0.05;
+      bool         conserve_area       = true;
     };
 
     /**

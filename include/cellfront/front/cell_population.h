@@ -1,7 +1,7 @@
 #pragma once
 
 #include <cellfront/front/front.h>
-#include <cellfront/front/neo_hookean.h>
+#include <cellfront/front/membrane_law.h>
 
 #include <deal.II/base/parameter_acceptor.h>
 #include <deal.II/base/point.h>
@@ -16,6 +16,14 @@ namespace cellfront
 
   namespace front
   {
+    /// How a membrane resists deformation: its law and bending rigidity
+    /// (0: none, and nothing of it is computed). Solver units.
+    struct MembraneMechanics
+    {
+      std::shared_ptr<const MembraneLaw> law;
+      double                             bending_rigidity = 0.;
+    };
+
     /// One cell: an elastic membrane around cytoplasm and, optionally, a
     /// nucleus with its own membrane. Solver units.
     template <int dim>
@@ -23,11 +31,20 @@ namespace cellfront
     {
       Front<dim>                membrane;
       std::optional<Front<dim>> nucleus;
-      NeoHookean                membrane_law;
-      NeoHookean                nucleus_law;
+      MembraneMechanics         membrane_mechanics;
+      MembraneMechanics         nucleus_mechanics;
     };
 
-    /// Tensions of every segment and nodal elastic forces of all fronts of
+    /// Nodal forces (elastic, and bending where its rigidity is not zero)
+    /// of one front added to `forces`; segment tensions to `tensions`.
+    template <int dim>
+    void
+    add_membrane_forces(const Front<dim>                    &front,
+                        const MembraneMechanics             &mechanics,
+                        std::vector<dealii::Tensor<1, dim>> &forces,
+                        std::vector<double>                 *tensions);
+
+    /// Tensions of every segment and nodal membrane forces of all fronts of
     /// the cells, concatenated (membrane, then nucleus, cell by cell).
     template <int dim>
     void
@@ -80,6 +97,11 @@ namespace cellfront
       double                           nucleus_fraction   = 0.44;
       double                           membrane_stiffness = 250.;
       double                           nucleus_stiffness  = 0.;
+      std::string                      membrane_law       = "neo-Hookean";
+      std::string                      nucleus_law        = "same as cell";
+      double                           skalak_c           = 1.;
+      double                           bending_rigidity   = 0.;
+      double                           nucleus_bending    = 0.;
     };
   } // namespace front
 } // namespace cellfront

@@ -62,6 +62,25 @@ namespace cellfront
       dealii::Tensor<1, dim>
       segment(const unsigned int k) const;
 
+      /// Turning angle at marker k, from segment k-1 to segment k, in
+      /// (-pi, pi]; positive where the front bends counter-clockwise.
+      double
+      turning_angle(const unsigned int k) const;
+      /// The same in the reference configuration.
+      double
+      reference_turning_angle(const unsigned int k) const
+      {
+        return theta_ref[k];
+      }
+
+      /// Move every marker along its vertex normal by one common distance
+      /// so that the enclosed area equals the reference area again (a
+      /// volume-conserving correction: the fluids inside are incompressible,
+      /// and the interpolated velocity is only approximately
+      /// divergence-free). Returns the distance (positive: outward).
+      double
+      restore_reference_area();
+
       double
       area() const;
       dealii::Point<dim>
@@ -81,6 +100,7 @@ namespace cellfront
     private:
       std::vector<dealii::Point<dim>> x;
       std::vector<double>             l_ref;
+      std::vector<double>             theta_ref;
       double                          area_ref;
     };
   } // namespace front

@@ -1,0 +1,92 @@
+#pragma once
+
+#include <deal.II/base/tensor.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace cellfront
+{
+  namespace front
+  {
+    template <int dim>
+    class Front;
+
+    /**
+     * Constitutive law of a one-dimensional membrane (a ring around a 2D
+     * cell): the tension T(eps) of a segment as a function of its stretch
+     * eps = l / l_ref (deformed over reference length), and the strain energy
+     * W(eps) per reference length with W' = T, W(1) = 0, so that the nodal
+     * forces are exactly minus the gradient of the discrete energy
+     * sum_k l_ref,k W(eps_k). One file per law; `create_membrane_law` picks
+     * one by name.
+     */
+    class MembraneLaw
+    {
+    public:
+      explicit MembraneLaw(const double stiffness)
+        : stiffness(stiffness)
+      {}
+      virtual ~MembraneLaw() = default;
+
+      virtual double
+      tension(const double stretch) const = 0;
+
+      /// dT/deps: the stiffness of a segment, for the time-step estimate.
+      virtual double
+      tension_derivative(const double stretch) const = 0;
+
+      /// W(eps) per reference length, W(1) = 0, W' = T.
+      virtual double
+      energy_density(const double stretch) const = 0;
+
+      /// dT/deps at eps = 1, in units of the stiffness: what the law calls
+      /// its modulus at small strain (Hookean 1, neo-Hookean 3, ...).
+      virtual double
+      small_strain_factor() const = 0;
+
+      double
+      small_strain_modulus() const
+      {
+        return small_strain_factor() * stiffness;
+      }
+
+      /// The law's stiffness parameter (Eh, E or G_s), solver units.
+      const double stiffness;
+    };
+
+    /// The laws by name, for a Patterns::Selection.
+    std::string
+    membrane_law_names();
+
+    /// The law called `name` with the given stiffness; `skalak_c` is the
+    /// area-dilatation parameter C of the Skalak law (ignored by the others).
+    std::shared_ptr<const MembraneLaw>
+    create_membrane_law(const std::string &name,
+                        const double       stiffness,
+                        const double       skalak_c);
+
+    /// Nodal elastic forces on the fluid, f_k = T_k t_k - T_{k-1} t_{k-1}
+    /// (t_k: unit tangent of segment k, from marker k to k+1), added to
+    /// `forces` (resized to the markers); the tension of every segment goes
+    /// to `tensions` if given.
+    template <int dim>
+    void
+    add_elastic_forces(const Front<dim>                    &front,
+                       const MembraneLaw                   &law,
+                       std::vector<dealii::Tensor<1, dim>> &forces,
+                       std::vector<double> *tensions = nullptr);
+
+    /// The discrete elastic energy sum_k l_ref,k W(eps_k).
+    template <int dim>
+    double
+    elastic_energy(const Front<dim> &front, const MembraneLaw &law);
+
+    /// Largest dT/deps over the segments of a front.
+    template <int dim>
+    double
+    largest_tension_derivative(const Front<dim>  &front,
+                               const MembraneLaw &law);
+  } // namespace front
+} // namespace cellfront

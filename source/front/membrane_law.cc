@@ -1,0 +1,108 @@
+#include <cellfront/front/front.h>
+#include <cellfront/front/hookean.h>
+#include <cellfront/front/membrane_law.h>
+#include <cellfront/front/neo_hookean.h>
+#include <cellfront/front/skalak.h>
+
+#include <deal.II/base/exceptions.h>
+
+#include <algorithm>
+
+namespace cellfront
+{
+  namespace front
+  {
+    using namespace dealii;
+
+    std::string
+    membrane_law_names()
+    {
+      return "neo-Hookean|Hookean|Skalak";
+    }
+
+
+
+    std::shared_ptr<const MembraneLaw>
+    create_membrane_law(const std::string &name,
+                        const double       stiffness,
+                        const double       skalak_c)
+    {
+      if (name == "neo-Hookean")
+        return std::make_shared<NeoHookean>(stiffness);
+      if (name == "Hookean")
+        return std::make_shared<Hookean>(stiffness);
+      if (name == "Skalak")
+        return std::make_shared<Skalak>(stiffness, skalak_c);
+      AssertThrow(false,
+                  ExcMessage("unknown membrane law '" + name + "'; known: "
+                             + membrane_law_names() + "."));
+      return nullptr;
+    }
+
+
+
+    template <int dim>
+    void
+    add_elastic_forces(const Front<dim>            &front,
+                       const MembraneLaw           &law,
+                       std::vector<Tensor<1, dim>> &forces,
+                       std::vector<double>         *tensions)
+    {
+      const unsigned int n = front.n_markers();
+      forces.resize(n);
+      if (tensions)
+        tensions->resize(n);
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          const Tensor<1, dim> s = front.segment(k);
+          const double         l = s.norm();
+          const double         T = law.tension(l / front.reference_length(k));
+          const Tensor<1, dim> f = T / l * s;
+          forces[k] += f;
+          forces[(k + 1) % n] -= f;
+          if (tensions)
+            (*tensions)[k] = T;
+        }
+    }
+
+
+
+    template <int dim>
+    double
+    elastic_energy(const Front<dim> &front, const MembraneLaw &law)
+    {
+      double energy = 0;
+      for (unsigned int k = 0; k < front.n_markers(); ++k)
+        energy += front.reference_length(k)
+                  * law.energy_density(front.segment(k).norm()
+                                       / front.reference_length(k));
+      return energy;
+    }
+
+
+
+    template <int dim>
+    double
+    largest_tension_derivative(const Front<dim> &front, const MembraneLaw &law)
+    {
+      double largest = 0;
+      for (unsigned int k = 0; k < front.n_markers(); ++k)
+        largest = std::max(largest,
+                           law.tension_derivative(front.segment(k).norm()
+                                                  / front.reference_length(k)));
+      return largest;
+    }
+
+
+
+    template void
+    add_elastic_forces(const Front<2> &,
+                       const MembraneLaw &,
+                       std::vector<Tensor<1, 2>> &,
+                       std::vector<double> *);
+    template double
+    elastic_energy(const Front<2> &, const MembraneLaw &);
+    template double
+    largest_tension_derivative(const Front<2> &, const MembraneLaw &);
+  } // namespace front
+} // namespace cellfront
