@@ -3,12 +3,13 @@
 
 #include <cellfront/core/error_message.h>
 #include <cellfront/core/flow_problem.h>
+#include <cellfront/core/parameter_file.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_acceptor.h>
 
-#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 namespace
@@ -50,10 +51,9 @@ main(int argc, char **argv)
                                                     ParameterHandler::PRM);
           return 0;
         }
-      const std::string file = argv[1];
-      AssertThrow(std::ifstream(file).good(),
-                  ExcMessage("cannot read the parameter file '" + file + "'."));
-      ParameterAcceptor::initialize(file);
+      // Includes are resolved from the including file's folder.
+      std::istringstream text(cellfront::expand_includes(argv[1]));
+      ParameterAcceptor::initialize(text);
       problem.setup_units();
       return problem.run() ? 0 : 2;
     }

@@ -26,6 +26,8 @@ cellfront_input_test(inverted_levels
   "cellfront: error: mesh adaptation/minimum level \\(5\\) must not exceed")
 cellfront_input_test(short_box
   "cellfront: error: mesh/pre-refinement box takes 0 or 4 values")
+cellfront_input_test(include_cycle
+  "cellfront: error: parameter file .*include_cycle.prm' includes itself")
 cellfront_input_test(adhesion_dimensionless
   "cellfront: error: adhesion/ligand wall = bottom needs units/system = physical")
 
@@ -49,4 +51,22 @@ add_test(NAME detachment.shear_threshold
           $<TARGET_FILE:cellfront> ${CMAKE_SOURCE_DIR})
 set_tests_properties(detachment.shear_threshold PROPERTIES
   PASS_REGULAR_EXPRESSION "detachment checks: OK"
+  FAIL_REGULAR_EXPRESSION "FAILED")
+
+# Breyiannis & Pozrikidis (2000), Hookean capsule at G = 0.4 to kt = 2: D
+# within 2% of their curve.
+add_test(NAME capsule_shear.bp2000
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bp2000_short.sh
+          $<TARGET_FILE:cellfront> ${CMAKE_SOURCE_DIR})
+set_tests_properties(capsule_shear.bp2000 PROPERTIES
+  PASS_REGULAR_EXPRESSION "B&P checks: OK"
+  FAIL_REGULAR_EXPRESSION "FAILED")
+
+# Areas of membrane and nucleus kept within 0.1% by the normal correction,
+# which moves D by less than its discretization error.
+add_test(NAME capsule_shear.area_conservation
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/area_conservation.sh
+          $<TARGET_FILE:cellfront> ${CMAKE_SOURCE_DIR})
+set_tests_properties(capsule_shear.area_conservation PROPERTIES
+  PASS_REGULAR_EXPRESSION "area checks: OK"
   FAIL_REGULAR_EXPRESSION "FAILED")

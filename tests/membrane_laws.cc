@@ -47,9 +47,10 @@ namespace
   /// Largest difference between the nodal forces and minus the central
   /// difference gradient of `energy`, relative to the largest force.
   double
-  gradient_mismatch(front::Front<2>                                   front,
-                    const std::vector<Tensor<1, 2>>                  &forces,
-                    const std::function<double(const front::Front<2> &)> &energy)
+  gradient_mismatch(
+    front::Front<2>                                       front,
+    const std::vector<Tensor<1, 2>>                      &forces,
+    const std::function<double(const front::Front<2> &)> &energy)
   {
     const double h       = 1e-6;
     double       largest = 0, mismatch = 0;
@@ -84,31 +85,33 @@ main()
 
   struct Case
   {
-    std::string                                 name;
-    double                                      C;
-    double                                      modulus_factor;
+    std::string                                   name;
+    double                                        C;
+    double                                        modulus_factor;
     std::function<double(double, double, double)> formula; // (Eh, C, eps)
   };
-  const std::vector<Case> cases = {
-    {"neo-Hookean",
-     0.,
-     3.,
-     [](double Eh, double, double e) {
-       return Eh * (e * e * e - 1.) / std::pow(e, 1.5);
-     }},
-    {"Hookean", 0., 1., [](double Eh, double, double e) { return Eh * (e - 1.); }},
-    {"Skalak",
-     1.,
-     4.,
-     [](double Eh, double C, double e) {
-       return Eh * (1. + C) * e * (e * e - 1.);
-     }},
-    {"Skalak",
-     10.,
-     22.,
-     [](double Eh, double C, double e) {
-       return Eh * (1. + C) * e * (e * e - 1.);
-     }}};
+  const std::vector<Case> cases
+    = {{"neo-Hookean",
+        0.,
+        3.,
+        [](double Eh, double, double e) {
+          return Eh * (e * e * e - 1.) / std::pow(e, 1.5);
+        }},
+       {"Hookean",
+        0.,
+        1.,
+        [](double Eh, double, double e) {
+          return Eh * (e - 1.);
+        }},
+       {"Skalak",
+        1.,
+        4.,
+        [](double Eh, double C, double e) {
+          return Eh * (1. + C) * e * (e * e - 1.);
+        }},
+       {"Skalak", 10., 22., [](double Eh, double C, double e) {
+          return Eh * (1. + C) * e * (e * e - 1.);
+        }}};
 
   const double          Eh   = 2.5;
   const front::Front<2> ring = distorted_ring();
@@ -129,37 +132,39 @@ main()
       for (const double e : {0.8, 1.25, 1.5})
         {
           const double d = 1e-5;
-          tension_ok =
-            tension_ok && relative(law->tension(e), c.formula(Eh, c.C, e)) < 1e-14;
-          derivative_ok =
-            derivative_ok
-            && relative(law->tension_derivative(e),
-                        (law->tension(e + d) - law->tension(e - d)) / (2 * d))
-                 < 1e-8
-            && relative(law->tension(e),
-                        (law->energy_density(e + d) - law->energy_density(e - d))
-                          / (2 * d))
-                 < 1e-8;
+          tension_ok
+            = tension_ok
+              && relative(law->tension(e), c.formula(Eh, c.C, e)) < 1e-14;
+          derivative_ok
+            = derivative_ok
+              && relative(law->tension_derivative(e),
+                          (law->tension(e + d) - law->tension(e - d)) / (2 * d))
+                   < 1e-8
+              && relative(law->tension(e),
+                          (law->energy_density(e + d)
+                           - law->energy_density(e - d))
+                            / (2 * d))
+                   < 1e-8;
         }
       ok &= check(label + ": T(1) = W(1) = 0, T = formula (1e-14)", tension_ok);
-      ok &= check(label + ": dT/deps and dW/deps = T (central differences, 1e-8)",
+      ok &= check(label
+                    + ": dT/deps and dW/deps = T (central differences, 1e-8)",
                   derivative_ok);
-      ok &= check(label + ": small-strain modulus dT/deps(1) = "
-                    + std::to_string(static_cast<int>(c.modulus_factor))
-                    + " Eh",
-                  relative(law->tension_derivative(1.), c.modulus_factor * Eh)
-                      < 1e-14
-                    && relative(law->small_strain_modulus(),
-                                c.modulus_factor * Eh) < 1e-14);
+      ok &= check(
+        label + ": small-strain modulus dT/deps(1) = "
+          + std::to_string(static_cast<int>(c.modulus_factor)) + " Eh",
+        relative(law->tension_derivative(1.), c.modulus_factor * Eh) < 1e-14
+          && relative(law->small_strain_modulus(), c.modulus_factor * Eh)
+               < 1e-14);
 
       // Force = -grad energy; central differences with step 1e-6 are
       // accurate to about 1e-10 relative, round-off to 1e-9.
       std::vector<Tensor<1, 2>> f;
       front::add_elastic_forces(ring, *law, f);
-      const double mismatch =
-        gradient_mismatch(ring, f, [&](const front::Front<2> &r) {
-          return front::elastic_energy(r, *law);
-        });
+      const double mismatch
+        = gradient_mismatch(ring, f, [&](const front::Front<2> &r) {
+            return front::elastic_energy(r, *law);
+          });
       ok &= check(label + ": nodal force = -grad energy (1e-7)",
                   mismatch < 1e-7);
     }
@@ -179,8 +184,8 @@ main()
     for (unsigned int k = 0; k < f.size(); ++k)
       {
         total += f[k];
-        torque +=
-          ring.positions()[k][0] * f[k][1] - ring.positions()[k][1] * f[k][0];
+        torque += ring.positions()[k][0] * f[k][1]
+                  - ring.positions()[k][1] * f[k][0];
       }
     ok &= check("bending: no net force or torque (1e-12)",
                 total.norm() < 1e-12 && std::abs(torque) < 1e-12);

@@ -375,7 +375,10 @@ namespace cellfront
                           units.time_unit().c_str(),
                           m[i].D,
                           m[i].theta / M_PI,
-                          m[i].area_change);
+                          // Round-off (the area correction) prints as 0.
+                          std::abs(m[i].area_change) < 1e-12 ?
+                            0. :
+                            m[i].area_change);
             pcout << line;
           }
         if (!deformation_history.empty())

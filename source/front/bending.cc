@@ -24,10 +24,10 @@ namespace cellfront
       {
         const unsigned int n    = front.n_markers();
         const unsigned int prev = (k + n - 1) % n;
-        const double       lbar =
-          0.5 * (front.segment(prev).norm() + front.segment(k).norm());
-        const double lbar_ref =
-          0.5 * (front.reference_length(prev) + front.reference_length(k));
+        const double       lbar
+          = 0.5 * (front.segment(prev).norm() + front.segment(k).norm());
+        const double lbar_ref
+          = 0.5 * (front.reference_length(prev) + front.reference_length(k));
         return {front.turning_angle(k) / lbar,
                 front.reference_turning_angle(k) / lbar_ref};
       }
@@ -48,13 +48,17 @@ namespace cellfront
       forces.resize(n);
       for (unsigned int k = 0; k < n; ++k)
         {
-          const unsigned int   prev = (k + n - 1) % n, next = (k + 1) % n;
+          const unsigned int prev = (k + n - 1) % n, next = (k + 1) % n;
           const auto [kappa, kappa_ref] = curvatures(front, k);
-          const double         moment   = kb * (kappa - kappa_ref);
-          const double         pull = 0.5 * kb * (kappa * kappa - kappa_ref * kappa_ref);
-          const Tensor<1, dim> s_in = front.segment(prev), s_out = front.segment(k);
-          const Tensor<1, dim> p_in = angle_gradient(s_in), p_out = angle_gradient(s_out);
-          const Tensor<1, dim> t_in = s_in / s_in.norm(), t_out = s_out / s_out.norm();
+          const double moment           = kb * (kappa - kappa_ref);
+          const double pull
+            = 0.5 * kb * (kappa * kappa - kappa_ref * kappa_ref);
+          const Tensor<1, dim> s_in  = front.segment(prev),
+                               s_out = front.segment(k);
+          const Tensor<1, dim> p_in  = angle_gradient(s_in),
+                               p_out = angle_gradient(s_out);
+          const Tensor<1, dim> t_in  = s_in / s_in.norm(),
+                               t_out = s_out / s_out.norm();
           // d theta_k: p_out at x_{k+1}, -p_out - p_in at x_k, p_in at
           // x_{k-1}; d lbar_k: t_out/2, (t_in - t_out)/2, -t_in/2.
           forces[next] -= moment * p_out - pull * 0.5 * t_out;
@@ -75,8 +79,8 @@ namespace cellfront
         {
           const auto [kappa, kappa_ref] = curvatures(front, k);
           const double lbar             = 0.5
-                               * (front.segment((k + n - 1) % n).norm()
-                                  + front.segment(k).norm());
+                              * (front.segment((k + n - 1) % n).norm()
+                                 + front.segment(k).norm());
           energy += 0.5 * kb * (kappa - kappa_ref) * (kappa - kappa_ref) * lbar;
         }
       return energy;
@@ -85,7 +89,9 @@ namespace cellfront
 
 
     template void
-    add_bending_forces(const Front<2> &, const double, std::vector<Tensor<1, 2>> &);
+    add_bending_forces(const Front<2> &,
+                       const double,
+                       std::vector<Tensor<1, 2>> &);
     template double
     bending_energy(const Front<2> &, const double);
   } // namespace front

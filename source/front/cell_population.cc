@@ -173,8 +173,8 @@ namespace cellfront
       std::vector<Cell<dim>> cells;
       if (empty())
         return cells;
-      const double     L             = units.length_scale;
-      const double     R             = radius / L;
+      const double L             = units.length_scale;
+      const double R             = radius / L;
       const double tension_scale = units.stress_scale * units.length_scale;
       const double bending_scale = tension_scale * L * L;
       const MembraneMechanics membrane_mechanics{
@@ -222,8 +222,10 @@ namespace cellfront
                              std::lround(n_markers * perimeter_ratio)));
               nucleus_front.emplace(circle(membrane.centroid(), r, n));
             }
-          cells.push_back(Cell<dim>{
-            membrane, nucleus_front, membrane_mechanics, nucleus_mechanics});
+          cells.push_back(Cell<dim>{membrane,
+                                    nucleus_front,
+                                    membrane_mechanics,
+                                    nucleus_mechanics});
         }
       return cells;
     }
@@ -252,13 +254,13 @@ namespace cellfront
       forces.clear();
       std::vector<double>         t;
       std::vector<Tensor<1, dim>> f;
-      const auto add = [&](const Front<dim>        &front,
-                           const MembraneMechanics &mechanics) {
-        f.clear();
-        add_membrane_forces(front, mechanics, f, &t);
-        tensions.insert(tensions.end(), t.begin(), t.end());
-        forces.insert(forces.end(), f.begin(), f.end());
-      };
+      const auto                  add
+        = [&](const Front<dim> &front, const MembraneMechanics &mechanics) {
+            f.clear();
+            add_membrane_forces(front, mechanics, f, &t);
+            tensions.insert(tensions.end(), t.begin(), t.end());
+            forces.insert(forces.end(), f.begin(), f.end());
+          };
       for (const auto &cell : cells)
         {
           add(cell.membrane, cell.membrane_mechanics);

@@ -89,8 +89,7 @@ namespace cellfront
       for (unsigned int k = 0; k < n; ++k)
         {
           const unsigned int next = (k + 1) % n;
-          a1 += 0.5
-                * (cross(normal[k], x[next]) + cross(x[k], normal[next]));
+          a1 += 0.5 * (cross(normal[k], x[next]) + cross(x[k], normal[next]));
           a2 += 0.5 * cross(normal[k], normal[next]);
         }
       const double c     = area_ref - area();

@@ -34,8 +34,8 @@ namespace cellfront
       if (name == "Skalak")
         return std::make_shared<Skalak>(stiffness, skalak_c);
       AssertThrow(false,
-                  ExcMessage("unknown membrane law '" + name + "'; known: "
-                             + membrane_law_names() + "."));
+                  ExcMessage("unknown membrane law '" + name
+                             + "'; known: " + membrane_law_names() + "."));
       return nullptr;
     }
 

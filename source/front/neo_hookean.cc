@@ -27,8 +27,7 @@ namespace cellfront
     NeoHookean::energy_density(const double eps) const
     {
       // The integral of e^{3/2} - e^{-3/2} from 1 to eps.
-      return stiffness
-             * (0.4 * std::pow(eps, 2.5) + 2. / std::sqrt(eps) - 2.4);
+      return stiffness * (0.4 * std::pow(eps, 2.5) + 2. / std::sqrt(eps) - 2.4);
     }
   } // namespace front
 } // namespace cellfront

@@ -76,7 +76,7 @@ namespace cellfront
     add_elastic_forces(const Front<dim>                    &front,
                        const MembraneLaw                   &law,
                        std::vector<dealii::Tensor<1, dim>> &forces,
-                       std::vector<double> *tensions = nullptr);
+                       std::vector<double>                 *tensions = nullptr);
 
     /// The discrete elastic energy sum_k l_ref,k W(eps_k).
     template <int dim>
@@ -86,7 +86,6 @@ namespace cellfront
     /// Largest dT/deps over the segments of a front.
     template <int dim>
     double
-    largest_tension_derivative(const Front<dim>  &front,
-                               const MembraneLaw &law);
+    largest_tension_derivative(const Front<dim> &front, const MembraneLaw &law);
   } // namespace front
 } // namespace cellfront
