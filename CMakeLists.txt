@@ -32,6 +32,12 @@ add_executable(cellfront source/main.cc)
 target_link_libraries(cellfront cellfront_lib)
 deal_ii_setup_target(cellfront)
 
+# The independent boundary-integral reference for the capsule validation
+# (doc/capsule_bim.md): plain C++, no deal.II.
+add_executable(capsule_bim tools/capsule_bim.cc)
+set_target_properties(capsule_bim PROPERTIES CXX_STANDARD 17)
+target_compile_options(capsule_bim PRIVATE -O2)
+
 foreach(_target cellfront_lib cellfront)
   if(NOT CELLFRONT_DEBUG_INFO)
     target_compile_options(${_target} PRIVATE -g0)

@@ -70,3 +70,16 @@ add_test(NAME capsule_shear.area_conservation
 set_tests_properties(capsule_shear.area_conservation PROPERTIES
   PASS_REGULAR_EXPRESSION "area checks: OK"
   FAIL_REGULAR_EXPRESSION "FAILED")
+
+# The boundary-integral reference solver: exact limits (self-test), and its
+# Hookean capsule at G = 0.4 against Breyiannis & Pozrikidis (2000) within
+# the digitization error.
+add_test(NAME capsule_bim.self_test COMMAND capsule_bim --self-test)
+set_tests_properties(capsule_bim.self_test PROPERTIES
+  PASS_REGULAR_EXPRESSION "capsule_bim self-test: OK")
+add_test(NAME capsule_bim.bp2000
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/capsule_bim_bp2000.sh
+          $<TARGET_FILE:capsule_bim> ${CMAKE_SOURCE_DIR})
+set_tests_properties(capsule_bim.bp2000 PROPERTIES
+  PASS_REGULAR_EXPRESSION "BIM B&P checks: OK"
+  FAIL_REGULAR_EXPRESSION "FAILED")

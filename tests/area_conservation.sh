@@ -5,8 +5,10 @@
 # With it, membrane and nucleus keep their areas within 0.1%; without it they
 # drift, but by less than 1% (so the correction mends a small
 # discretization error and hides no bug); and the correction moves D by less
-# than 0.5% (its own discretization error at this resolution is about 1%:
-# doc/capsule_shear.md).
+# than half the discretization error of D at this resolution: the same run
+# at level 4 (256 markers) gives D = 0.1868 against 0.1745 at level 3, a
+# difference of 0.012 (doc/capsule_shear.md, "Area conservation"), so the
+# bound is 0.006.
 #   area_conservation.sh CELLFRONT SOURCE_DIR
 set -euo pipefail
 exe=$1
@@ -51,7 +53,7 @@ awk -v am="$am" -v an="$an" -v bm="$bm" -v bn="$bn" -v d1="$Don" -v d0="$Doff" '
   fail = 0
   if (!(am < 1e-3 && an < 1e-3)) { print "FAILED: area not within 0.1% with the correction"; fail = 1 }
   if (!(bm < 1e-2 && bn < 1e-2)) { print "FAILED: uncorrected drift above 1%"; fail = 1 }
-  e = (d1 - d0) / d0; if (e < 0) e = -e
-  if (!(e < 5e-3)) { print "FAILED: the correction moves D by more than 0.5%"; fail = 1 }
+  e = d1 - d0; if (e < 0) e = -e
+  if (!(e < 6e-3)) { print "FAILED: the correction moves D by more than half its discretization error"; fail = 1 }
   if (!fail) print "area checks: OK"
   exit fail }'
