@@ -35,51 +35,39 @@ add_test(NAME print_parameters COMMAND cellfront --print-parameters)
 set_tests_properties(print_parameters PROPERTIES
   PASS_REGULAR_EXPRESSION "subsection flow solver.*set convection")
 
+# A script test: `bash SCRIPT PROGRAM SOURCE_DIR` passes when it prints
+# "OK_LINE" and no "FAILED".
+function(cellfront_script_test name script program ok_line)
+  add_test(NAME ${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+            $<TARGET_FILE:${program}> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES
+    PASS_REGULAR_EXPRESSION "${ok_line}"
+    FAIL_REGULAR_EXPRESSION "FAILED")
+endfunction()
+
 # Capsule in shear: tank-treading (D rises and levels off, grows with G, area
 # conserved), from two short coarse runs.
-add_test(NAME capsule_shear.tank_treading
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/capsule_tank_treading.sh
-          $<TARGET_FILE:cellfront> ${CMAKE_SOURCE_DIR})
-set_tests_properties(capsule_shear.tank_treading PROPERTIES
-  PASS_REGULAR_EXPRESSION "tank-treading checks: OK"
-  FAIL_REGULAR_EXPRESSION "FAILED")
-
-# Detachment: bonds at the start, the trailing edge releases first, detached
-# at high shear (3.2 Pa) but not at low (0.4 Pa), from two short coarse runs.
-add_test(NAME detachment.shear_threshold
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/detachment_shear.sh
-          $<TARGET_FILE:cellfront> ${CMAKE_SOURCE_DIR})
-set_tests_properties(detachment.shear_threshold PROPERTIES
-  PASS_REGULAR_EXPRESSION "detachment checks: OK"
-  FAIL_REGULAR_EXPRESSION "FAILED")
-
+cellfront_script_test(capsule_shear.tank_treading capsule_tank_treading.sh
+  cellfront "tank-treading checks: OK")
 # Breyiannis & Pozrikidis (2000), Hookean capsule at G = 0.4 to kt = 2: D
 # within 2% of their curve.
-add_test(NAME capsule_shear.bp2000
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bp2000_short.sh
-          $<TARGET_FILE:cellfront> ${CMAKE_SOURCE_DIR})
-set_tests_properties(capsule_shear.bp2000 PROPERTIES
-  PASS_REGULAR_EXPRESSION "B&P checks: OK"
-  FAIL_REGULAR_EXPRESSION "FAILED")
-
+cellfront_script_test(capsule_shear.bp2000 bp2000_short.sh
+  cellfront "B&P checks: OK")
 # Areas of membrane and nucleus kept within 0.1% by the normal correction,
 # which moves D by less than its discretization error.
-add_test(NAME capsule_shear.area_conservation
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/area_conservation.sh
-          $<TARGET_FILE:cellfront> ${CMAKE_SOURCE_DIR})
-set_tests_properties(capsule_shear.area_conservation PROPERTIES
-  PASS_REGULAR_EXPRESSION "area checks: OK"
-  FAIL_REGULAR_EXPRESSION "FAILED")
+cellfront_script_test(capsule_shear.area_conservation area_conservation.sh
+  cellfront "area checks: OK")
+# Detachment: bonds at the start, the trailing edge releases first, detached
+# at high shear (3.2 Pa) but not at low (0.4 Pa), from two short coarse runs.
+cellfront_script_test(detachment.shear_threshold detachment_shear.sh
+  cellfront "detachment checks: OK")
 
 # The boundary-integral reference solver: exact limits (self-test), and its
-# Hookean capsule at G = 0.4 against Breyiannis & Pozrikidis (2000) within
-# the digitization error.
+# Hookean capsules at G = 0.125 and 0.4 against Breyiannis & Pozrikidis
+# (2000) within the digitization error.
 add_test(NAME capsule_bim.self_test COMMAND capsule_bim --self-test)
 set_tests_properties(capsule_bim.self_test PROPERTIES
   PASS_REGULAR_EXPRESSION "capsule_bim self-test: OK")
-add_test(NAME capsule_bim.bp2000
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/capsule_bim_bp2000.sh
-          $<TARGET_FILE:capsule_bim> ${CMAKE_SOURCE_DIR})
-set_tests_properties(capsule_bim.bp2000 PROPERTIES
-  PASS_REGULAR_EXPRESSION "BIM B&P checks: OK"
-  FAIL_REGULAR_EXPRESSION "FAILED")
+cellfront_script_test(capsule_bim.bp2000 capsule_bim_bp2000.sh
+  capsule_bim "BIM B&P checks: OK")
