@@ -7,6 +7,18 @@ set(TEST_TIME_LIMIT 900)
 # Open MPI refuses root without these; harmless otherwise.
 set(DEAL_II_MPIEXEC_PREFLAGS "--allow-run-as-root;--oversubscribe")
 deal_ii_pickup_tests()
+# A .cc test with a .mpirun=2 variant builds one executable for both; with
+# ctest -j2 both variants may try to build it at once (deal.II orders only
+# the MPI variants among themselves). Run the MPI variant after the serial.
+file(GLOB _mpi_outputs RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.mpirun=2.output)
+foreach(_output ${_mpi_outputs})
+  string(REPLACE ".mpirun=2.output" "" _name ${_output})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_name}.cc)
+    set_tests_properties(tests/${_name}.mpirun=2.release PROPERTIES
+      DEPENDS tests/${_name}.release)
+  endif()
+endforeach()
 
 # Bad input must stop before any work with a message that names the
 # parameter (and the allowed range where a pattern gives one).
