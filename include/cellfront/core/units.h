@@ -11,7 +11,7 @@ namespace cellfront
    * dimensionless form (verification scenes) or in the physical units of the
    * source paper's Table 1: lengths in um, times in s, viscosities in Pa s,
    * densities in kg/m^3. The solver always works in scaled variables: length
-   * R, time 1/k, velocity kR, stress mu0 k (MODEL.md, "Units"). This class
+   * R, time 1/k, velocity kR, stress mu0 k (doc/model.md, "Units"). This class
    * holds the scales and converts in both directions.
    */
   class Units : public dealii::ParameterAcceptor
