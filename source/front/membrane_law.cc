@@ -6,7 +6,6 @@
 
 #include <deal.II/base/exceptions.h>
 
-#include <algorithm>
 
 namespace cellfront
 {
@@ -81,20 +80,6 @@ namespace cellfront
 
 
 
-    template <int dim>
-    double
-    largest_tension_derivative(const Front<dim> &front, const MembraneLaw &law)
-    {
-      double largest = 0;
-      for (unsigned int k = 0; k < front.n_markers(); ++k)
-        largest = std::max(largest,
-                           law.tension_derivative(front.segment(k).norm()
-                                                  / front.reference_length(k)));
-      return largest;
-    }
-
-
-
     template void
     add_elastic_forces(const Front<2> &,
                        const MembraneLaw &,
@@ -102,7 +87,5 @@ namespace cellfront
                        std::vector<double> *);
     template double
     elastic_energy(const Front<2> &, const MembraneLaw &);
-    template double
-    largest_tension_derivative(const Front<2> &, const MembraneLaw &);
   } // namespace front
 } // namespace cellfront

@@ -82,10 +82,5 @@ namespace cellfront
     template <int dim>
     double
     elastic_energy(const Front<dim> &front, const MembraneLaw &law);
-
-    /// Largest dT/deps over the segments of a front.
-    template <int dim>
-    double
-    largest_tension_derivative(const Front<dim> &front, const MembraneLaw &law);
   } // namespace front
 } // namespace cellfront
