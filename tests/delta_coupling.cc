@@ -163,10 +163,8 @@ main(int argc, char **argv)
     {
       std::vector<front::Cell<2>> cells;
       const auto circle = front::circle(Point<2>(2.03, 1.96), 0.7, 400);
-      cells.push_back(front::Cell<2>{front::Front<2>(circle),
-                                     std::nullopt,
-                                     {},
-                                     {}});
+      cells.push_back(
+        front::Cell<2>{front::Front<2>(circle), std::nullopt, {}, {}});
       const double                 area = cells[0].membrane.area();
       coupling::CouplingParameters parameters;
       parameters.indicator = method;
