@@ -79,7 +79,9 @@ namespace cellfront
       add_parameter("maximum area change",
                     maximum_area_change,
                     "Stop when a front's area differs from its reference area "
-                    "by more than this fraction.",
+                    "by more than this fraction (with 'conserve area': after "
+                    "one step, before the correction, so an unstable step is "
+                    "still caught).",
                     this->prm,
                     Patterns::Double(0, 1));
     }
@@ -315,14 +317,6 @@ namespace cellfront
                                    "non-finite."));
         }
       set_all_markers(x);
-      if (parameters.conserve_area)
-        for (auto &c : cell_list)
-          {
-            c.membrane.restore_reference_area();
-            if (c.nucleus)
-              c.nucleus->restore_reference_area();
-          }
-
       for (unsigned int i = 0; i < cell_list.size(); ++i)
         {
           const auto check = [&](const front::Front<dim> &f,
@@ -347,6 +341,16 @@ namespace cellfront
           if (cell_list[i].nucleus)
             check(*cell_list[i].nucleus, "nucleus");
         }
+      // After the checks, so that a step that changes an area by more than
+      // the allowed fraction still stops the run (the correction would hide
+      // it).
+      if (parameters.conserve_area)
+        for (auto &c : cell_list)
+          {
+            c.membrane.restore_reference_area();
+            if (c.nucleus)
+              c.nucleus->restore_reference_area();
+          }
       for (unsigned int i = 0; i < microvilli.size(); ++i)
         microvilli[i].advance(cell_list[i].membrane, dt);
     }
