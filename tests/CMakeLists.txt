@@ -40,6 +40,12 @@ cellfront_input_test(short_box
   "cellfront: error: mesh/pre-refinement box takes 0 or 4 values")
 cellfront_input_test(include_cycle
   "cellfront: error: parameter file .*include_cycle.prm' includes itself")
+cellfront_input_test(empty_file
+  "cellfront: error: the parameter file .*empty_file.prm' sets no parameter")
+cellfront_input_test(too_many_steps
+  "cellfront: error: simulation control/time step .* steps; the allowed range is at most 1e9")
+cellfront_input_test(zero_duration
+  "cellfront: error: simulation control/end time .* must be finite and greater than start time")
 cellfront_input_test(adhesion_dimensionless
   "cellfront: error: adhesion/ligand wall = bottom needs units/system = physical")
 

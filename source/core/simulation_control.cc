@@ -1,5 +1,8 @@
 #include <cellfront/core/simulation_control.h>
 
+#include <cmath>
+#include <sstream>
+
 namespace cellfront
 {
   using namespace dealii;
@@ -46,11 +49,24 @@ namespace cellfront
                   Patterns::Selection("quiet|normal"));
 
     parse_parameters_call_back.connect([this]() {
-      AssertThrow(end_time >= start_time,
-                  ExcMessage("simulation control/end time ("
-                             + std::to_string(end_time)
-                             + ") must not be less than start time ("
-                             + std::to_string(start_time) + ")."));
+      const auto str = [](const double x) {
+        std::ostringstream s;
+        s << x;
+        return s.str();
+      };
+      AssertThrow(std::isfinite(start_time) && std::isfinite(end_time)
+                    && end_time > start_time,
+                  ExcMessage("simulation control/end time (" + str(end_time)
+                             + ") must be finite and greater than start time ("
+                             + str(start_time) + ")."));
+      // The step count must fit the step counter (and a run of more steps
+      // than this is a mistake, not a plan).
+      const double steps = (end_time - start_time) / time_step;
+      AssertThrow(std::isfinite(steps) && steps <= 1e9,
+                  ExcMessage("simulation control/time step (" + str(time_step)
+                             + ") gives (end time - start time) / time step = "
+                             + str(steps)
+                             + " steps; the allowed range is at most 1e9."));
     });
   }
 } // namespace cellfront
