@@ -52,22 +52,7 @@ main(int argc, char **argv)
           return 0;
         }
       // Includes are resolved from the including file's folder.
-      const std::string expanded = cellfront::expand_includes(argv[1]);
-      // A file that sets nothing would silently run the built-in defaults.
-      std::istringstream lines(expanded);
-      bool               sets_something = false;
-      for (std::string line; std::getline(lines, line) && !sets_something;)
-        {
-          const auto first = line.find_first_not_of(" \t");
-          sets_something
-            = first != std::string::npos && line.compare(first, 4, "set ") == 0;
-        }
-      AssertThrow(sets_something,
-                  ExcMessage(std::string("the parameter file '") + argv[1]
-                             + "' sets no parameter; a scene must set at least "
-                               "one (cellfront --print-parameters lists them "
-                               "with their defaults)."));
-      std::istringstream text(expanded);
+      std::istringstream text(cellfront::read_parameter_file(argv[1]));
       ParameterAcceptor::initialize(text);
       problem.setup_units();
       return problem.run() ? 0 : 2;

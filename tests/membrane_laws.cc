@@ -150,12 +150,11 @@ main()
       ok &= check(label
                     + ": dT/deps and dW/deps = T (central differences, 1e-8)",
                   derivative_ok);
-      ok &= check(
-        label + ": small-strain modulus dT/deps(1) = "
-          + std::to_string(static_cast<int>(c.modulus_factor)) + " Eh",
-        relative(law->tension_derivative(1.), c.modulus_factor * Eh) < 1e-14
-          && relative(law->small_strain_modulus(), c.modulus_factor * Eh)
-               < 1e-14);
+      ok
+        &= check(label + ": small-strain modulus dT/deps(1) = "
+                   + std::to_string(static_cast<int>(c.modulus_factor)) + " Eh",
+                 relative(law->tension_derivative(1.), c.modulus_factor * Eh)
+                   < 1e-14);
 
       // Force = -grad energy; central differences with step 1e-6 are
       // accurate to about 1e-10 relative, round-off to 1e-9.

@@ -67,11 +67,27 @@ namespace cellfront
 
 
   std::string
-  expand_includes(const std::string &file)
+  read_parameter_file(const std::string &file)
   {
     std::vector<std::filesystem::path> chain;
     std::ostringstream                 out;
     expand(file, chain, out);
-    return out.str();
+    const std::string text = out.str();
+
+    std::istringstream lines(text);
+    bool               sets_something = false;
+    for (std::string line; std::getline(lines, line) && !sets_something;)
+      {
+        const auto first = line.find_first_not_of(" \t");
+        sets_something
+          = first != std::string::npos && line.compare(first, 4, "set ") == 0;
+      }
+    AssertThrow(sets_something,
+                dealii::ExcMessage(
+                  "the parameter file '" + file
+                  + "' sets no parameter; a scene must set at least one "
+                    "(cellfront --print-parameters lists them with their "
+                    "defaults)."));
+    return text;
   }
 } // namespace cellfront

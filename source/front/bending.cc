@@ -16,11 +16,17 @@ namespace cellfront
         return Tensor<1, 2>({-s[1], s[0]}) / s.norm_square();
       }
 
-      /// Discrete curvature at marker k: turning angle over the mean length
-      /// of the two segments, in the current and the reference state.
+      /// Discrete curvature at marker k (turning angle over the mean length
+      /// of the two segments) now and in the reference state, and that mean
+      /// length now.
+      struct Curvature
+      {
+        double kappa, kappa_ref, lbar;
+      };
+
       template <int dim>
-      std::pair<double, double>
-      curvatures(const Front<dim> &front, const unsigned int k)
+      Curvature
+      curvature(const Front<dim> &front, const unsigned int k)
       {
         const unsigned int n    = front.n_markers();
         const unsigned int prev = (k + n - 1) % n;
@@ -29,7 +35,8 @@ namespace cellfront
         const double lbar_ref
           = 0.5 * (front.reference_length(prev) + front.reference_length(k));
         return {front.turning_angle(k) / lbar,
-                front.reference_turning_angle(k) / lbar_ref};
+                front.reference_turning_angle(k) / lbar_ref,
+                lbar};
       }
     } // namespace
 
@@ -49,10 +56,10 @@ namespace cellfront
       for (unsigned int k = 0; k < n; ++k)
         {
           const unsigned int prev = (k + n - 1) % n, next = (k + 1) % n;
-          const auto [kappa, kappa_ref] = curvatures(front, k);
-          const double moment           = kb * (kappa - kappa_ref);
-          const double pull
-            = 0.5 * kb * (kappa * kappa - kappa_ref * kappa_ref);
+          const Curvature    c      = curvature(front, k);
+          const double       moment = kb * (c.kappa - c.kappa_ref);
+          const double       pull
+            = 0.5 * kb * (c.kappa * c.kappa - c.kappa_ref * c.kappa_ref);
           const Tensor<1, dim> s_in  = front.segment(prev),
                                s_out = front.segment(k);
           const Tensor<1, dim> p_in  = angle_gradient(s_in),
@@ -77,11 +84,9 @@ namespace cellfront
       double             energy = 0;
       for (unsigned int k = 0; k < n; ++k)
         {
-          const auto [kappa, kappa_ref] = curvatures(front, k);
-          const double lbar             = 0.5
-                              * (front.segment((k + n - 1) % n).norm()
-                                 + front.segment(k).norm());
-          energy += 0.5 * kb * (kappa - kappa_ref) * (kappa - kappa_ref) * lbar;
+          const Curvature c = curvature(front, k);
+          energy += 0.5 * kb * (c.kappa - c.kappa_ref) * (c.kappa - c.kappa_ref)
+                    * c.lbar;
         }
       return energy;
     }

@@ -113,8 +113,9 @@ namespace cellfront
                     bending_rigidity,
                     "kb of the cell membrane's bending energy kb/2 int "
                     "(kappa - kappa_ref)^2 ds [1e-18 J = uN/m um^2, or -]; 0: "
-                    "no bending force (nothing is computed). Explicit, so "
-                    "it bounds the time step by about mu0 h^3 / kb.",
+                    "no bending force (nothing is computed). Explicit: by "
+                    "scaling it bounds the time step by about mu0 h^3 / kb "
+                    "(not measured).",
                     this->prm,
                     Patterns::Double(0));
       add_parameter("nucleus bending rigidity",

@@ -9,8 +9,9 @@ namespace cellfront
    * the (expanded) text of FILE. A relative FILE is found from the folder of
    * the file that includes it, not from the working directory, so a scene
    * that includes another runs from anywhere. Throws, naming the files, on
-   * an unreadable file, an include cycle, or nesting deeper than 16.
+   * an unreadable file, an include cycle, nesting deeper than 16, or a file
+   * that sets no parameter (it would silently run the built-in defaults).
    */
   std::string
-  expand_includes(const std::string &file);
+  read_parameter_file(const std::string &file);
 } // namespace cellfront

@@ -13,10 +13,11 @@ namespace cellfront
 
     /**
      * Bending rigidity of a ring: the discrete energy
-     *   E_b = kb / 2 sum_k (theta_k - theta_k,ref)^2 / lbar_k,
-     * theta_k the turning angle at marker k, lbar_k the mean reference
-     * length of its two segments (so theta / lbar is the curvature and E_b
-     * tends to kb / 2 int (kappa - kappa_ref)^2 ds). The reference shape is
+     *   E_b = kb / 2 sum_k (kappa_k - kappa_k,ref)^2 lbar_k,
+     * with kappa_k = theta_k / lbar_k, theta_k the turning angle at marker k
+     * and lbar_k the mean length of its two segments (the reference values
+     * from the reference shape), so that E_b tends to
+     * kb / 2 int (kappa - kappa_ref)^2 ds. The reference shape is
      * stress-free, as for the elastic laws. Forces are minus the exact
      * gradient of E_b; the caller skips both when kb = 0.
      */

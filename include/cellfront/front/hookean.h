@@ -31,11 +31,6 @@ namespace cellfront
       {
         return 0.5 * stiffness * (stretch - 1.) * (stretch - 1.);
       }
-      double
-      small_strain_factor() const override
-      {
-        return 1.;
-      }
     };
   } // namespace front
 } // namespace cellfront

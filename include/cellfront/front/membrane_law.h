@@ -33,24 +33,14 @@ namespace cellfront
       virtual double
       tension(const double stretch) const = 0;
 
-      /// dT/deps: the stiffness of a segment, for the time-step estimate.
+      /// dT/deps: the stiffness of a segment (at eps = 1 the law's
+      /// small-strain modulus, which each law documents).
       virtual double
       tension_derivative(const double stretch) const = 0;
 
       /// W(eps) per reference length, W(1) = 0, W' = T.
       virtual double
       energy_density(const double stretch) const = 0;
-
-      /// dT/deps at eps = 1, in units of the stiffness: what the law calls
-      /// its modulus at small strain (Hookean 1, neo-Hookean 3, ...).
-      virtual double
-      small_strain_factor() const = 0;
-
-      double
-      small_strain_modulus() const
-      {
-        return small_strain_factor() * stiffness;
-      }
 
       /// The law's stiffness parameter (Eh, E or G_s), solver units.
       const double stiffness;

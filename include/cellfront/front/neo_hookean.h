@@ -23,11 +23,6 @@ namespace cellfront
       tension_derivative(const double stretch) const override;
       double
       energy_density(const double stretch) const override;
-      double
-      small_strain_factor() const override
-      {
-        return 3.;
-      }
     };
   } // namespace front
 } // namespace cellfront

@@ -37,11 +37,6 @@ namespace cellfront
         const double s = stretch * stretch - 1.;
         return 0.25 * stiffness * (1. + C) * s * s;
       }
-      double
-      small_strain_factor() const override
-      {
-        return 2. * (1. + C);
-      }
 
       const double C;
     };
