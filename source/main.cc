@@ -2,8 +2,8 @@
 // microfluidic channels. Usage: cellfront scene.prm | --print-parameters.
 
 #include <cellfront/core/error_message.h>
-#include <cellfront/core/flow_problem.h>
 #include <cellfront/core/parameter_file.h>
+#include <cellfront/scene/scene.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_acceptor.h>
@@ -42,7 +42,7 @@ main(int argc, char **argv)
 
   try
     {
-      cellfront::FlowProblem<2> problem(MPI_COMM_WORLD);
+      cellfront::scene::Scene<2> problem(MPI_COMM_WORLD);
       if (std::string(argv[1]) == "--print-parameters")
         {
           ParameterAcceptor::declare_all_parameters();
@@ -54,7 +54,7 @@ main(int argc, char **argv)
       // Includes are resolved from the including file's folder.
       std::istringstream text(cellfront::read_parameter_file(argv[1]));
       ParameterAcceptor::initialize(text);
-      problem.setup_units();
+      problem.setup();
       return problem.run() ? 0 : 2;
     }
   catch (const std::exception &e)

@@ -4,6 +4,9 @@
 set(TEST_TARGET cellfront)
 set(TEST_LIBRARIES cellfront_lib)
 set(TEST_TIME_LIMIT 900)
+# Every printed number is compared relatively (numdiff-relative says why).
+set(NUMDIFF_EXECUTABLE ${CMAKE_CURRENT_SOURCE_DIR}/numdiff-relative
+  CACHE FILEPATH "numdiff with relative tolerances only" FORCE)
 # Open MPI refuses root without these; harmless otherwise.
 set(DEAL_II_MPIEXEC_PREFLAGS "--allow-run-as-root;--oversubscribe")
 deal_ii_pickup_tests()
@@ -29,7 +32,7 @@ function(cellfront_input_test name regex)
     PASS_REGULAR_EXPRESSION "${regex}")
 endfunction()
 cellfront_input_test(negative_time_step
-  "cellfront: error: .*entry named time step.*Double 1e-300")
+  "cellfront: error: simulation control/time step = '-1e-3': the allowed values are 'auto' or a positive")
 cellfront_input_test(unknown_choice
   "cellfront: error: .*entry named convection.*none\\|explicit\\|semi-implicit")
 cellfront_input_test(half_periodic

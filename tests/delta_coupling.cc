@@ -1,15 +1,13 @@
 // Front-fluid transfer on a distributed Q2 mesh with hanging nodes, for both
-// coupling methods: spreading conserves the total force, interpolation of a
-// linear velocity field is exact, and spreading is the adjoint of
-// interpolation (same weights). Then the indicator function of a front
-// integrates to the front's area with an error falling as h^2.
+// coupling methods (the regularized delta with each kernel): spreading
+// conserves the total force, interpolation of a linear velocity field and its
+// gradient is exact, and spreading is the adjoint of interpolation (same
+// weights). (The indicator functions are tested in indicators.cc.)
 #include <cellfront/coupling/delta_coupling.h>
-#include <cellfront/coupling/immersed_cells.h>
 #include <cellfront/front/initial_shapes.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/mpi.h>
-#include <deal.II/base/quadrature_lib.h>
 
 #include <deal.II/grid/grid_generator.h>
 
@@ -19,7 +17,6 @@
 
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_system.h>
-#include <deal.II/fe/fe_values.h>
 
 #include <deal.II/numerics/vector_tools.h>
 
@@ -27,8 +24,6 @@
 
 using namespace dealii;
 using namespace cellfront;
-
-using cellfront_tests::sci;
 
 class LinearVelocity : public Function<2>
 {
@@ -96,16 +91,32 @@ main(int argc, char **argv)
       total_force += F[m];
     }
 
+  // The regularized delta with its default (cosine) kernel and with the other
+  // kernels by name, and the point evaluation.
+  using Method   = coupling::DeltaCoupling<2>::Method;
   const double h = 4. / 16.; // finest cells
-  for (const auto method :
-       {coupling::DeltaCoupling<2>::Method::regularized_delta,
-        coupling::DeltaCoupling<2>::Method::point_evaluation})
+  for (const std::string name : {"regularized delta",
+                                 "regularized delta, peskin 4-point",
+                                 "regularized delta, roma 3-point",
+                                 "point evaluation"})
     {
-      const std::string name
-        = method == coupling::DeltaCoupling<2>::Method::regularized_delta ?
-            "regularized delta" :
-            "point evaluation";
-      coupling::DeltaCoupling<2> transfer(dofs, method, h / 2, 4);
+      const Method                 method = name == "point evaluation" ?
+                                              Method::point_evaluation :
+                                              Method::regularized_delta;
+      const std::string::size_type comma  = name.find(", ");
+      const auto                   transfer_pointer
+        = comma == std::string::npos ?
+            std::make_unique<coupling::DeltaCoupling<2>>(dofs,
+                                                         method,
+                                                         h / 2,
+                                                         4) :
+            std::make_unique<coupling::DeltaCoupling<2>>(
+              dofs,
+              method,
+              h / 2,
+              4,
+              coupling::create_delta_kernel(name.substr(comma + 2)));
+      coupling::DeltaCoupling<2> &transfer = *transfer_pointer;
       transfer.reinit(markers);
 
       std::vector<Tensor<1, 2>> U;
@@ -156,77 +167,5 @@ main(int argc, char **argv)
                   std::abs(work_markers - work_fluid) < 1e-11);
     }
 
-  // Indicators: int I dx against the polygon's own area, h = 1/2 .. 1/16 on
-  // a uniform mesh (kernel half-width h_e = h/2, smoothing over 2 h_e), for
-  // the smoothed distance and the paper's Poisson construction.
-  for (const std::string method : {"smoothed distance", "poisson"})
-    {
-      std::vector<front::Cell<2>> cells;
-      const auto circle = front::circle(Point<2>(2.03, 1.96), 0.7, 400);
-      cells.push_back(
-        front::Cell<2>{front::Front<2>(circle), std::nullopt, {}, {}});
-      const double                 area = cells[0].membrane.area();
-      coupling::CouplingParameters parameters;
-      parameters.indicator = method;
-      double previous = 0, first = 0;
-      for (unsigned int level = 3; level <= 6; ++level)
-        {
-          parallel::distributed::Triangulation<2> uniform(comm);
-          GridGenerator::hyper_cube(uniform, 0, 4, /*colorize=*/true);
-          uniform.refine_global(level);
-          DoFHandler<2> d(uniform);
-          d.distribute_dofs(fe);
-          coupling::ImmersedCells<2> immersed(cells, parameters);
-          const double               hc = 4. / std::pow(2., level);
-          immersed.attach(d, 2, hc, false);
-          immersed.update_indicators();
-          const QGauss<2>     quadrature(4);
-          FEValues<2>         fe_values(fe,
-                                quadrature,
-                                update_quadrature_points | update_JxW_values);
-          std::vector<double> I, In;
-          double              integral = 0;
-          for (const auto &cell : d.active_cell_iterators())
-            if (cell->is_locally_owned())
-              {
-                fe_values.reinit(cell);
-                immersed.indicators(cell,
-                                    fe_values.get_quadrature_points(),
-                                    I,
-                                    In);
-                for (unsigned int q = 0; q < quadrature.size(); ++q)
-                  integral += I[q] * fe_values.JxW(q);
-              }
-          integral           = Utilities::MPI::sum(integral, comm);
-          const double error = std::abs(integral - area);
-          if (root)
-            std::cout << method << " indicator h = " << hc
-                      << ": |int I - area| = " << sci(error, 1)
-                      << (previous > 0 ?
-                            ", rate " + sci(std::log2(previous / error), 1) :
-                            std::string())
-                      << std::endl;
-          // The smoothed distance converges as h^2 (the smoothed Heaviside is
-          // symmetric: the error is the curvature term). The Poisson field
-          // is clipped to [0, 1], which costs conservation at O(h): assert
-          // first order over the three refinements.
-          if (level == 6)
-            {
-              if (method == "smoothed distance")
-                ok &= check(method
-                              + " indicator: area error rate >= 1.8 "
-                                "(theory 2)",
-                            std::log2(previous / error) >= 1.8);
-              else
-                ok &= check(method
-                              + " indicator: mean area error rate >= 1 "
-                                "over three refinements",
-                            std::log2(first / error) / 3 >= 1.);
-            }
-          if (level == 3)
-            first = error;
-          previous = error;
-        }
-    }
   return ok ? 0 : 1;
 }

@@ -72,9 +72,9 @@ main()
           x[k] = Point<2>(3 + c * a - s * b, 4 + s * a + c * b);
         }
       const auto m = front::Front<2>(x).ellipse();
-      std::cout << "ellipse n = " << n << ": D - 1/3 = " << sci(m.D - 1. / 3.)
-                << ", theta - pi/6 = " << sci(m.theta - M_PI / 6) << std::endl;
-      ok &= check("ellipse measures exact (1e-12)",
+      // The errors are round-off: checked, not printed.
+      ok &= check("ellipse n = " + std::to_string(n)
+                    + ": D = 1/3, theta = pi/6 exact (1e-12)",
                   std::abs(m.D - 1. / 3.) < 1e-12
                     && std::abs(m.theta - M_PI / 6) < 1e-12);
     }

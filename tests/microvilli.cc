@@ -2,7 +2,9 @@
 // unstressed start at the equilibrium density, the adhesion force against
 // hand-computed values, rupture under a lift at the time the bare kinetics
 // predict, peeling from the rear (the trailing cluster breaks first), and
-// rebonding when the membrane comes back down.
+// rebonding when the membrane comes back down; on the ceiling ("top" ligand
+// wall) the mirror image of the floor.
+#include <cellfront/adhesion/ligand_wall.h>
 #include <cellfront/adhesion/microvilli.h>
 #include <cellfront/core/units.h>
 #include <cellfront/front/front.h>
@@ -60,13 +62,20 @@ main()
 
   const adhesion::BondParameters p; // Table 1, paper spring form
   const adhesion::BondKinetics   kinetics(p);
-  const double                   rest_height = 0.6 / R; // l_mv0 + l_b0
-  const std::vector<Point<2>>    reference
+  // The channel floor y = 0 carries the ligands.
+  const auto   floor       = adhesion::create_ligand_wall<2>("bottom", 1.);
+  const double rest_height = 0.6 / R; // l_mv0 + l_b0
+  const std::vector<Point<2>> reference
     = front::truncated_circle(0., 1., 1., rest_height, 192);
   front::Front<2>         membrane(reference);
   const double            depth = 20e-6; // [m]
   const unsigned int      n_mv  = 60;
-  adhesion::Microvilli<2> microvilli(membrane, n_mv, depth, kinetics, units);
+  adhesion::Microvilli<2> microvilli(membrane,
+                                     n_mv,
+                                     depth,
+                                     kinetics,
+                                     *floor,
+                                     units);
 
   // 1. The start: tips on the flat bottom touch the wall at rest length.
   const double n_eq = kinetics.bonds(kinetics.equilibrium(p.bond_length));
@@ -116,10 +125,61 @@ main()
     membrane.set_positions(reference);
   }
 
+  // 2b. The same cell on the ceiling of a channel 6 R high: the mirror image
+  //     y -> 6 - y (markers reversed to stay counter-clockwise) bonds to the
+  //     'top' wall with as many clusters, and its force is the mirrored one.
+  {
+    const double height = 6.;
+    // Marker 0 stays marker 0, so the microvilli sit at mirrored places.
+    const unsigned int    n = reference.size();
+    std::vector<Point<2>> mirrored(n);
+    for (unsigned int k = 0; k < n; ++k)
+      mirrored[k] = Point<2>(reference[(n - k) % n][0],
+                             height - reference[(n - k) % n][1]);
+    front::Front<2> upside_down(mirrored);
+    const auto      ceiling
+      = adhesion::create_ligand_wall<2>("top", height * R * 1e-6);
+    adhesion::Microvilli<2> hanging(upside_down,
+                                    n_mv,
+                                    depth,
+                                    kinetics,
+                                    *ceiling,
+                                    units);
+    const auto              t = hanging.summary(upside_down);
+    ok &= check("top wall: as many clusters as on the floor",
+                t.bonded == s.bonded);
+    const Tensor<1, 2>        shift({0.05 / R, 0.});
+    std::vector<Tensor<1, 2>> f_floor(membrane.n_markers()),
+      f_top(upside_down.n_markers());
+    membrane.set_positions(moved(reference, Point<2>(), 0., shift));
+    microvilli.add_forces(membrane, f_floor.data());
+    std::vector<Point<2>> shifted = mirrored;
+    for (auto &x : shifted)
+      x += shift;
+    upside_down.set_positions(shifted);
+    hanging.add_forces(upside_down, f_top.data());
+    Tensor<1, 2> floor_total, top_total;
+    for (unsigned int k = 0; k < f_floor.size(); ++k)
+      {
+        floor_total += f_floor[k];
+        top_total += f_top[k];
+      }
+    const Tensor<1, 2> mirrored_floor({floor_total[0], -floor_total[1]});
+    ok &= check("top wall: the force is the floor's mirror image (1e-12)",
+                (top_total - mirrored_floor).norm()
+                  < 1e-12 * floor_total.norm());
+    membrane.set_positions(reference);
+  }
+
   // 3. Lift at v = 0.2 um/ms: every cluster sees l_x = 0.6 um + v t and
   //    breaks when n_b < 1, at the step where the bare kinetics do.
   {
-    adhesion::Microvilli<2> lifted(membrane, n_mv, depth, kinetics, units);
+    adhesion::Microvilli<2> lifted(membrane,
+                                   n_mv,
+                                   depth,
+                                   kinetics,
+                                   *floor,
+                                   units);
     const double            dt_s = 1e-6, v = 0.2e-3; // [s], [m/s]
     const double            dt   = dt_s / units.time_scale;
     double                  N    = kinetics.equilibrium(p.bond_length);
@@ -172,7 +232,12 @@ main()
   //    rearmost one.
   {
     membrane.set_positions(reference);
-    adhesion::Microvilli<2> peeled(membrane, n_mv, depth, kinetics, units);
+    adhesion::Microvilli<2> peeled(membrane,
+                                   n_mv,
+                                   depth,
+                                   kinetics,
+                                   *floor,
+                                   units);
     const Point<2>          pivot(1.5, rest_height);
     const double            dt = 1e-6 / units.time_scale;
     for (unsigned int step = 1; step <= 4000; ++step)

@@ -1,3 +1,4 @@
+#include <cellfront/adhesion/ligand_wall.h>
 #include <cellfront/adhesion/microvilli.h>
 #include <cellfront/core/units.h>
 #include <cellfront/front/front.h>
@@ -19,10 +20,10 @@ namespace cellfront
       add_parameter("ligand wall",
                     ligand_wall,
                     "none: no adhesion (nothing of it is computed). bottom: "
-                    "the wall y = 0 carries ligands; microvilli on every cell "
-                    "membrane bond to it.",
+                    "the wall y = 0 carries ligands; top: the wall y = Hc. "
+                    "Microvilli on every cell membrane bond to it.",
                     this->prm,
-                    Patterns::Selection("none|bottom"));
+                    Patterns::Selection(ligand_wall_names()));
       add_parameter("number of microvilli",
                     n_microvilli,
                     "N_mv per cell, at equal arc spacing on the reference "
@@ -132,13 +133,13 @@ namespace cellfront
                                 const unsigned int       n,
                                 const double             depth_spacing_m,
                                 const BondKinetics      &kinetics,
+                                const LigandWall<dim>   &wall,
                                 const Units             &units)
       : kinetics(kinetics)
-      , metres(units.length_scale * 1e-6)
-      , time_scale(units.time_scale)
-      , force_scale(units.stress_scale * units.length_scale * 1e-6)
+      , wall(wall)
+      , units(units)
     {
-      // FlowProblem rejects adhesion in dimensionless scenes before any work.
+      // The scene rejects adhesion in dimensionless scenes before any work.
       Assert(units.physical(),
              ExcMessage("Microvilli need physical units (rates in 1/s)."));
       // Equal reference arc spacing; the first microvillus half a spacing
@@ -147,8 +148,9 @@ namespace cellfront
       for (unsigned int k = 0; k < membrane.n_markers(); ++k)
         perimeter += membrane.reference_length(k);
       const double spacing = perimeter / n;
-      depth_spacing  = depth_spacing_m > 0 ? depth_spacing_m : spacing * metres;
-      unsigned int k = 0;
+      depth_spacing
+        = depth_spacing_m > 0 ? depth_spacing_m : spacing * metres();
+      unsigned int k  = 0;
       double       s0 = 0; // arc length at the start of segment k
       for (unsigned int j = 0; j < n; ++j)
         {
@@ -171,7 +173,7 @@ namespace cellfront
     {
       return (membrane.positions()[m.segment]
               + m.fraction * membrane.segment(m.segment))
-             * metres;
+             * metres();
     }
 
 
@@ -181,7 +183,7 @@ namespace cellfront
     Microvilli<dim>::bond_length(const Point<dim>  &b,
                                  const Microvillus &m) const
     {
-      const double l_x = std::hypot(b[0] - m.anchor, b[1]);
+      const double l_x = b.distance(wall.anchor(m.anchor));
       return kinetics.bond_length(l_x, kinetics.bonds(m.density));
     }
 
@@ -192,8 +194,8 @@ namespace cellfront
     Microvilli<dim>::cluster_force(const Point<dim>  &b,
                                    const Microvillus &m) const
     {
-      const Tensor<1, dim> to_anchor({m.anchor - b[0], -b[1]});
-      const double         l_x = to_anchor.norm();
+      const Tensor<1, dim> to_anchor = wall.anchor(m.anchor) - b;
+      const double         l_x       = to_anchor.norm();
       if (l_x == 0.)
         return {};
       return kinetics.force(kinetics.bonds(m.density), bond_length(b, m))
@@ -214,11 +216,12 @@ namespace cellfront
             const Tensor<1, dim> s = membrane.segment(m.segment);
             // The tip, l_mv0 along the outward normal of the
             // counter-clockwise front, (s_y, -s_x) / |s|.
-            const double tip_height
-              = b[1] - p.microvillus_length * s[0] / s.norm();
+            const Tensor<1, dim> outward({s[1] / s.norm(), -s[0] / s.norm()});
+            const double         tip_height
+              = wall.height(b + p.microvillus_length * outward);
             if (tip_height > p.bond_length * (1. + 1e-9))
               continue;
-            m.anchor = b[0];
+            m.anchor = wall.coordinate(b);
             // Equilibrium at the bond length (balanced form: a few fixed-point
             // passes, as l_b depends on n_b).
             m.density = kinetics.equilibrium(p.bond_length);
@@ -241,15 +244,18 @@ namespace cellfront
         if (m.bonded)
           {
             const Point<dim> b = base(membrane, m);
-            kinetics.advance(m.density, bond_length(b, m), dt * time_scale);
+            kinetics.advance(m.density,
+                             bond_length(b, m),
+                             dt * units.time_scale);
             if (kinetics.bonds(m.density) < 1.)
               {
                 m.bonded  = false;
                 m.density = 0.;
-                broken_at.push_back(b[0]);
+                broken_at.push_back(wall.coordinate(b));
               }
             else
-              rearmost_survivor = std::min(rearmost_survivor, b[0]);
+              rearmost_survivor
+                = std::min(rearmost_survivor, wall.coordinate(b));
           }
       for (const double x : broken_at)
         {
@@ -275,7 +281,8 @@ namespace cellfront
           {
             // Per unit depth, in solver units.
             const Tensor<1, dim> f = cluster_force(base(membrane, m), m)
-                                     / (depth_spacing * force_scale);
+                                     / (depth_spacing * units.stress_scale
+                                        * units.length_scale * 1e-6);
             forces[m.segment] += (1. - m.fraction) * f;
             forces[(m.segment + 1) % n_markers] += m.fraction * f;
           }
@@ -302,7 +309,7 @@ namespace cellfront
             const Point<dim> b = base(membrane, m);
             ++s.bonded;
             s.bonds += kinetics.bonds(m.density);
-            const double x  = b[0] / metres;
+            const double x  = wall.coordinate(b) / metres();
             s.trailing_edge = s.bonded == 1 ? x : std::min(s.trailing_edge, x);
             s.leading_edge  = s.bonded == 1 ? x : std::max(s.leading_edge, x);
             s.max_force     = std::max(s.max_force, cluster_force(b, m).norm());

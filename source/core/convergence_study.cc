@@ -84,17 +84,28 @@ namespace cellfront
     char line[256];
     out << "cycle    cells     dofs        dt  velocity L2  rate  pressure L2"
            "  rate\n";
+    // An error below its given bound (an exact solution, reproduced to the
+    // solver's tolerance) is solver noise: print the bound, not the noise.
+    const auto error_text = [](const double error, const double maximum) {
+      char text[32];
+      if (maximum > 0 && error <= maximum)
+        std::snprintf(text, sizeof(text), "<%.1e", maximum);
+      else
+        std::snprintf(text, sizeof(text), "%.3e", error);
+      return std::string(text);
+    };
     for (unsigned int i = 0; i < rows.size(); ++i)
       {
         const Row &r = rows[i];
-        std::snprintf(line,
-                      sizeof(line),
-                      "%5u %8u %8u %9.3e %12.3e",
-                      i,
-                      report_mesh_size ? r.cells : 0u,
-                      report_mesh_size ? r.dofs : 0u,
-                      r.time_step,
-                      r.velocity_error);
+        std::snprintf(
+          line,
+          sizeof(line),
+          "%5u %8u %8u %9.3e %12s",
+          i,
+          report_mesh_size ? r.cells : 0u,
+          report_mesh_size ? r.dofs : 0u,
+          r.time_step,
+          error_text(r.velocity_error, maximum_velocity_error).c_str());
         out << line;
         if (i > 0)
           std::snprintf(line,
@@ -105,7 +116,11 @@ namespace cellfront
         else
           std::snprintf(line, sizeof(line), "     -");
         out << line;
-        std::snprintf(line, sizeof(line), " %12.3e", r.pressure_error);
+        std::snprintf(
+          line,
+          sizeof(line),
+          " %12s",
+          error_text(r.pressure_error, maximum_pressure_error).c_str());
         out << line;
         if (i > 0)
           std::snprintf(line,

@@ -15,11 +15,56 @@ namespace cellfront
                   end_time,
                   "End time [s or -]. With a steady state tolerance the run "
                   "may stop earlier.");
-    add_parameter("time step",
-                  time_step,
-                  "Time step [s or -]: constant. BDF2, the first step BDF1.",
+    add_parameter(
+      "time step",
+      time_step,
+      "auto: before every step, the largest step that the stability "
+      "estimates allow (membrane stiffness and CFL, below), growing by at "
+      "most 'maximum growth' per step. A number [s or -]: that constant "
+      "step, shortened so that the run ends at the end time. Either way BDF2 "
+      "with variable-step coefficients (BDF1 at the first step), and a step "
+      "that fails a stability check is retried at half the size.",
+      this->prm,
+      Patterns::Anything());
+    add_parameter("maximum time step",
+                  maximum_time_step,
+                  "With 'time step = auto': an upper bound [s or -] (0: none).",
                   this->prm,
-                  Patterns::Double(1e-300));
+                  Patterns::Double(0));
+    add_parameter("maximum growth",
+                  maximum_growth,
+                  "With 'time step = auto': the largest ratio of a step to "
+                  "the one before (variable-step BDF2 is zero-stable below "
+                  "1 + sqrt(2)).",
+                  this->prm,
+                  Patterns::Double(1, 2.4));
+    add_parameter("maximum retries",
+                  maximum_retries,
+                  "A step that fails a stability check (a tangled front, an "
+                  "area change beyond the limit, a non-finite value, a solver "
+                  "failure) is repeated from the last good state at half the "
+                  "step, at most this many times, before the run stops.",
+                  this->prm,
+                  Patterns::Integer(0, 20));
+    add_parameter(
+      "membrane stability constant",
+      membrane_stability,
+      "With 'time step = auto': c in dt <= c mu h / max dT/deps, the explicit "
+      "membrane force's limit (mu: mean viscosity of plasma and cytoplasm, "
+      "h: finest cell, dT/deps: the stiffest membrane segment at its current "
+      "stretch). 9.6 is the largest stable value measured for the capsule in "
+      "shear (doc/capsule_shear.md, 'Largest stable time step': dt k = 3.2 G "
+      "h at the small-strain modulus 3 Eh); the detachment scene is stable "
+      "at 9.6 too, but its t_c moves by 2% there and by less than 0.2% at 8 "
+      "(doc/benchmarks/time_step.md).",
+      this->prm,
+      Patterns::Double(0.01, 100));
+    add_parameter("maximum CFL",
+                  maximum_cfl,
+                  "With 'time step = auto': dt <= this h / max |u| (the "
+                  "explicit convection).",
+                  this->prm,
+                  Patterns::Double(0.01, 10));
     add_parameter("steady state tolerance",
                   steady_state_tolerance,
                   "Stop when ||u^{n+1}-u^n||_L2 / (dt ||u^{n+1}||_L2), in "
@@ -59,14 +104,41 @@ namespace cellfront
                   ExcMessage("simulation control/end time (" + str(end_time)
                              + ") must be finite and greater than start time ("
                              + str(start_time) + ")."));
+      if (automatic_time_step())
+        return;
+      const double dt = fixed_time_step();
       // The step count must fit the step counter (and a run of more steps
       // than this is a mistake, not a plan).
-      const double steps = (end_time - start_time) / time_step;
+      const double steps = (end_time - start_time) / dt;
       AssertThrow(std::isfinite(steps) && steps <= 1e9,
-                  ExcMessage("simulation control/time step (" + str(time_step)
+                  ExcMessage("simulation control/time step (" + str(dt)
                              + ") gives (end time - start time) / time step = "
                              + str(steps)
                              + " steps; the allowed range is at most 1e9."));
     });
+  }
+
+
+  double
+  SimulationControl::fixed_time_step() const
+  {
+    std::size_t end = 0;
+    double      dt  = 0.;
+    bool        ok  = true;
+    try
+      {
+        dt = std::stod(time_step, &end);
+      }
+    catch (const std::exception &)
+      {
+        ok = false;
+      }
+    ok = ok && time_step.find_first_not_of(" \t", end) == std::string::npos
+         && std::isfinite(dt) && dt > 0;
+    AssertThrow(ok,
+                ExcMessage("simulation control/time step = '" + time_step
+                           + "': the allowed values are 'auto' or a positive "
+                             "finite number [s or -]."));
+    return dt;
   }
 } // namespace cellfront

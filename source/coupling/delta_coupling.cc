@@ -1,4 +1,7 @@
+#include <cellfront/coupling/cosine_kernel.h>
 #include <cellfront/coupling/delta_coupling.h>
+#include <cellfront/coupling/peskin_kernel.h>
+#include <cellfront/coupling/roma_kernel.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -9,6 +12,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
 
+#include <array>
 #include <cmath>
 #include <unordered_map>
 
@@ -20,8 +24,8 @@ namespace cellfront
 
     namespace
     {
-      /// Markers sorted into square bins of a given size, to find the
-      /// markers near a cell without looking at all of them.
+      /// Markers sorted into square (cubic) bins of a given size, to find
+      /// the markers near a cell without looking at all of them.
       template <int dim>
       class MarkerBins
       {
@@ -30,7 +34,12 @@ namespace cellfront
           : size(size)
         {
           for (unsigned int m = 0; m < markers.size(); ++m)
-            bins[key(bin(markers[m][0]), bin(markers[m][1]))].push_back(m);
+            {
+              Key k;
+              for (unsigned int d = 0; d < dim; ++d)
+                k[d] = bin(markers[m][d]);
+              bins[k].push_back(m);
+            }
         }
 
         /// Markers in the bins that overlap [lo, hi].
@@ -38,29 +47,55 @@ namespace cellfront
         void
         for_each_near(const Point<dim> &lo, const Point<dim> &hi, F f) const
         {
-          for (long i = bin(lo[0]); i <= bin(hi[0]); ++i)
-            for (long j = bin(lo[1]); j <= bin(hi[1]); ++j)
-              {
-                const auto it = bins.find(key(i, j));
-                if (it != bins.end())
-                  for (const unsigned int m : it->second)
-                    f(m);
-              }
+          Key first, last;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              first[d] = bin(lo[d]);
+              last[d]  = bin(hi[d]);
+            }
+          // All bins first <= k <= last, the first coordinate fastest.
+          Key k = first;
+          while (true)
+            {
+              const auto it = bins.find(k);
+              if (it != bins.end())
+                for (const unsigned int m : it->second)
+                  f(m);
+              unsigned int d = 0;
+              for (; d < dim; ++d)
+                if (k[d] < last[d])
+                  {
+                    ++k[d];
+                    break;
+                  }
+                else
+                  k[d] = first[d];
+              if (d == dim)
+                return;
+            }
         }
 
       private:
+        using Key = std::array<long, dim>;
+        struct Hash
+        {
+          std::size_t
+          operator()(const Key &k) const
+          {
+            std::size_t hash = 0;
+            for (const long i : k)
+              hash = hash * 1000003u ^ std::hash<long>()(i);
+            return hash;
+          }
+        };
+
         long
         bin(const double x) const
         {
           return static_cast<long>(std::floor(x / size));
         }
-        static long long
-        key(const long i, const long j)
-        {
-          return (static_cast<long long>(i) << 32) ^ (j & 0xffffffffLL);
-        }
         double                                                   size;
-        std::unordered_map<long long, std::vector<unsigned int>> bins;
+        std::unordered_map<Key, std::vector<unsigned int>, Hash> bins;
       };
 
       template <int dim>
@@ -90,11 +125,31 @@ namespace cellfront
     DeltaCoupling<dim>::DeltaCoupling(const DoFHandler<dim> &velocity_dofs,
                                       const Method           method,
                                       const double           kernel_width,
-                                      const unsigned int     quadrature_points)
+                                      const unsigned int     quadrature_points,
+                                      std::shared_ptr<const DeltaKernel> kernel)
       : dofs(velocity_dofs)
       , method(method)
       , h(kernel_width)
+      , delta_kernel(std::move(kernel))
       , n_quadrature(quadrature_points)
+    {
+      AssertThrow(delta_kernel != nullptr,
+                  ExcMessage("No delta kernel given."));
+      AssertThrow(h > 0, ExcMessage("The kernel width must be positive."));
+    }
+
+
+
+    template <int dim>
+    DeltaCoupling<dim>::DeltaCoupling(const DoFHandler<dim> &velocity_dofs,
+                                      const Method           method,
+                                      const double           kernel_width,
+                                      const unsigned int     quadrature_points)
+      : DeltaCoupling(velocity_dofs,
+                      method,
+                      kernel_width,
+                      quadrature_points,
+                      std::make_shared<const CosineKernel>())
     {}
 
 
@@ -117,7 +172,8 @@ namespace cellfront
     void
     DeltaCoupling<dim>::reinit_regularized(const std::vector<Point<dim>> &X)
     {
-      const MarkerBins<dim> bins(X, 2. * h);
+      const double          radius = support_radius();
+      const MarkerBins<dim> bins(X, radius);
       const QGauss<dim>     quadrature(n_quadrature);
       FEValues<dim>         fe_values(dofs.get_fe(),
                               quadrature,
@@ -129,57 +185,75 @@ namespace cellfront
       std::vector<double>                      moments(n_markers * stride, 0.);
       std::vector<std::vector<Tensor<1, dim>>> offsets;
 
-      std::vector<unsigned int> candidates;
-      for (const auto &cell : dofs.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            const auto box = cell_box<dim>(cell, 2. * h);
-            candidates.clear();
-            bins.for_each_near(box.first,
-                               box.second,
-                               [&](const unsigned int m) {
-                                 bool inside = true;
-                                 for (unsigned int d = 0; d < dim; ++d)
-                                   inside = inside && X[m][d] > box.first[d]
-                                            && X[m][d] < box.second[d];
-                                 if (inside)
-                                   candidates.push_back(m);
-                               });
-            if (candidates.empty())
-              continue;
+      // The raw weights and their moments. `kernel` has its static type: for
+      // the kernels of this library (final classes) kernel.value() is
+      // inlined, no virtual call per evaluation.
+      const auto compute_raw_weights = [&](const auto &kernel) {
+        std::vector<unsigned int> candidates;
+        for (const auto &cell : dofs.active_cell_iterators())
+          if (cell->is_locally_owned())
+            {
+              const auto box = cell_box<dim>(cell, radius);
+              candidates.clear();
+              bins.for_each_near(box.first,
+                                 box.second,
+                                 [&](const unsigned int m) {
+                                   bool inside = true;
+                                   for (unsigned int d = 0; d < dim; ++d)
+                                     inside = inside && X[m][d] > box.first[d]
+                                              && X[m][d] < box.second[d];
+                                   if (inside)
+                                     candidates.push_back(m);
+                                 });
+              if (candidates.empty())
+                continue;
 
-            fe_values.reinit(cell);
-            CellEntry                   entry;
-            std::vector<Tensor<1, dim>> entry_offsets;
-            entry.cell = cell;
-            for (const unsigned int m : candidates)
-              for (unsigned int q = 0; q < quadrature.size(); ++q)
+              fe_values.reinit(cell);
+              CellEntry                   entry;
+              std::vector<Tensor<1, dim>> entry_offsets;
+              entry.cell = cell;
+              for (const unsigned int m : candidates)
+                for (unsigned int q = 0; q < quadrature.size(); ++q)
+                  {
+                    // w = D(d) JxW, D the tensor product of the 1D kernel.
+                    const Tensor<1, dim> d
+                      = fe_values.quadrature_point(q) - X[m];
+                    double w = fe_values.JxW(q);
+                    for (unsigned int c = 0; c < dim; ++c)
+                      w *= kernel.value(d[c], h);
+                    if (w == 0.)
+                      continue;
+                    entry.marker.push_back(m);
+                    entry.weight.push_back(w);
+                    entry.q_index.push_back(q);
+                    entry_offsets.push_back(d);
+                    double *M = &moments[m * stride];
+                    M[0] += w;
+                    for (unsigned int a = 0; a < dim; ++a)
+                      {
+                        M[1 + a] += w * d[a];
+                        for (unsigned int b = 0; b < dim; ++b)
+                          M[1 + dim + a * dim + b] += w * d[a] * d[b];
+                      }
+                  }
+              if (!entry.marker.empty())
                 {
-                  const Tensor<1, dim> d = fe_values.quadrature_point(q) - X[m];
-                  double               w = fe_values.JxW(q);
-                  for (unsigned int c = 0; c < dim; ++c)
-                    w *= cosine_delta(d[c], h);
-                  if (w == 0.)
-                    continue;
-                  entry.marker.push_back(m);
-                  entry.weight.push_back(w);
-                  entry.q_index.push_back(q);
-                  entry_offsets.push_back(d);
-                  double *M = &moments[m * stride];
-                  M[0] += w;
-                  for (unsigned int a = 0; a < dim; ++a)
-                    {
-                      M[1 + a] += w * d[a];
-                      for (unsigned int b = 0; b < dim; ++b)
-                        M[1 + dim + a * dim + b] += w * d[a] * d[b];
-                    }
+                  entries.push_back(std::move(entry));
+                  offsets.push_back(std::move(entry_offsets));
                 }
-            if (!entry.marker.empty())
-              {
-                entries.push_back(std::move(entry));
-                offsets.push_back(std::move(entry_offsets));
-              }
-          }
+            }
+      };
+      // A virtual call per evaluation would cost some 10% more instructions
+      // here: dispatch once on the kernel's type.
+      const DeltaKernel *base = delta_kernel.get();
+      if (const auto k = dynamic_cast<const CosineKernel *>(base))
+        compute_raw_weights(*k);
+      else if (const auto k = dynamic_cast<const Peskin4PointKernel *>(base))
+        compute_raw_weights(*k);
+      else if (const auto k = dynamic_cast<const Roma3PointKernel *>(base))
+        compute_raw_weights(*k);
+      else
+        compute_raw_weights(*base);
 
       Utilities::MPI::sum(moments, dofs.get_communicator(), moments);
 
@@ -223,7 +297,7 @@ namespace cellfront
       const std::vector<Point<dim>> &X)
     {
       const double          tolerance = 1e-10;
-      const MarkerBins<dim> bins(X, 2. * h);
+      const MarkerBins<dim> bins(X, support_radius());
       const MappingQ1<dim>  mapping;
       std::vector<double>   count(n_markers, 0.);
 
@@ -470,5 +544,6 @@ namespace cellfront
     }
 
     template class DeltaCoupling<2>;
+    template class DeltaCoupling<3>;
   } // namespace coupling
 } // namespace cellfront

@@ -69,11 +69,9 @@ namespace cellfront
     CellDiagnostics<dim>::write_time_series(
       const double                                    time,
       const std::vector<front::Cell<dim>>            &cells,
+      const std::vector<double>                      &tensions,
       const std::vector<adhesion::MicrovilliSummary> &adhesion)
     {
-      std::vector<double>         tensions;
-      std::vector<Tensor<1, dim>> forces;
-      front::membrane_forces(cells, tensions, forces);
       const double L = units.length_scale, V = units.velocity_scale;
       const double T = units.stress_scale * units.length_scale;
       const double t_out
@@ -137,13 +135,12 @@ namespace cellfront
       const unsigned int                   index,
       const double                         time,
       const std::vector<front::Cell<dim>> &cells,
+      const std::vector<double>           &tensions,
+      const std::vector<Tensor<1, dim>>   &forces,
       const MarkerProfiles<dim>           &extra)
     {
       if (!root)
         return;
-      std::vector<double>         tensions;
-      std::vector<Tensor<1, dim>> forces;
-      front::membrane_forces(cells, tensions, forces);
       const double      L      = units.length_scale;
       const double      T      = units.stress_scale * units.length_scale;
       const std::string number = Utilities::int_to_string(index, 5);

@@ -272,12 +272,32 @@ namespace cellfront
 
 
 
+    template <int dim>
+    double
+    stiffest_segment(const std::vector<Cell<dim>> &cells)
+    {
+      double stiffest = 0.;
+      for_each_front(
+        cells,
+        [&](const Front<dim> &f, const MembraneMechanics &mechanics) {
+          for (unsigned int k = 0; k < f.n_markers(); ++k)
+            stiffest = std::max(stiffest,
+                                mechanics.law->tension_derivative(
+                                  f.segment(k).norm() / f.reference_length(k)));
+        });
+      return stiffest;
+    }
+
+
+
     template class CellPopulation<2>;
     template void
     add_membrane_forces(const Front<2> &,
                         const MembraneMechanics &,
                         std::vector<Tensor<1, 2>> &,
                         std::vector<double> *);
+    template double
+    stiffest_segment(const std::vector<Cell<2>> &);
     template void
     membrane_forces(const std::vector<Cell<2>> &,
                     std::vector<double> &,

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cellfront/adhesion/bond_kinetics.h>
+#include <cellfront/core/units.h>
 
 #include <deal.II/base/parameter_acceptor.h>
 #include <deal.II/base/point.h>
@@ -11,8 +12,6 @@
 
 namespace cellfront
 {
-  class Units;
-
   namespace front
   {
     template <int dim>
@@ -21,6 +20,9 @@ namespace cellfront
 
   namespace adhesion
   {
+    template <int dim>
+    class LigandWall;
+
     /// The ligand wall, the microvilli and their bonds (doc/model.md,
     /// "Adhesion"). Values in the units of the paper's Table 1.
     class AdhesionParameters : public dealii::ParameterAcceptor
@@ -75,7 +77,7 @@ namespace cellfront
     /**
      * The microvilli of one cell membrane: N_mv material points at equal
      * reference arc spacing, each either free (tip at base + l_mv0 n) or
-     * bonded to its anchor on the wall y = 0 with a bond density N_b. A
+     * bonded to its anchor on the ligand wall with a bond density N_b. A
      * cluster forms when the tip comes within l_b0 of the wall, starting at
      * the equilibrium density of its bond length, and breaks when
      * n_b = N_b pi r_mv^2 < 1; a broken microvillus may bond again.
@@ -89,6 +91,7 @@ namespace cellfront
                  const unsigned int       n_microvilli,
                  const double             depth_spacing_m,
                  const BondKinetics      &kinetics,
+                 const LigandWall<dim>   &wall,
                  const Units             &units);
 
       /// Form new clusters where tips reach the wall (at the current
@@ -117,7 +120,7 @@ namespace cellfront
         unsigned int segment;
         double       fraction;
         bool         bonded  = false;
-        double       anchor  = 0.; ///< x of the anchor [m]
+        double       anchor  = 0.; ///< wall coordinate of the anchor [m]
         double       density = 0.; ///< N_b [1/m^2]
       };
 
@@ -132,14 +135,20 @@ namespace cellfront
       cluster_force(const dealii::Point<dim> &base_m,
                     const Microvillus        &m) const;
 
+      /// Metres per solver length.
+      double
+      metres() const
+      {
+        return units.length_scale * 1e-6;
+      }
+
       std::vector<Microvillus> microvilli;
       const BondKinetics      &kinetics;
+      const LigandWall<dim>   &wall;
+      const Units             &units;
       unsigned int             n_ruptures = 0, n_trailing_ruptures = 0;
       unsigned int             n_formed               = 0;
       bool                     first_rupture_trailing = false;
-      double                   metres;        ///< metres per solver length
-      double                   time_scale;    ///< seconds per solver time
-      double                   force_scale;   ///< N/m per solver force
       double                   depth_spacing; ///< [m]
     };
   } // namespace adhesion

@@ -17,7 +17,12 @@ namespace cellfront
 
     double       start_time             = 0.;
     double       end_time               = 1.;
-    double       time_step              = 1e-2;
+    std::string  time_step              = "auto";
+    double       maximum_time_step      = 0.;
+    double       maximum_growth         = 1.2;
+    unsigned int maximum_retries        = 3;
+    double       membrane_stability     = 8.;
+    double       maximum_cfl            = 0.5;
     double       steady_state_tolerance = 0.;
     unsigned int progress_interval      = 10;
     unsigned int output_interval        = 0;
@@ -25,6 +30,16 @@ namespace cellfront
     std::string  output_name            = "solution";
     std::string  verbosity              = "normal";
     double       stop_after_detachment  = 0.;
+
+    /// True for 'time step = auto'.
+    bool
+    automatic_time_step() const
+    {
+      return time_step == "auto";
+    }
+    /// The constant time step [s or -] (not with 'auto').
+    double
+    fixed_time_step() const;
 
     bool
     quiet() const

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cellfront/coupling/cosine_kernel.h> // also for cosine_delta()
+#include <cellfront/coupling/delta_kernel.h>
+
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
@@ -10,6 +13,7 @@
 
 #include <deal.II/fe/fe_update_flags.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,21 +21,13 @@ namespace cellfront
 {
   namespace coupling
   {
-    /// The paper's 1D cosine kernel, eq. (6): (1 + cos(pi r / (2h))) / (4h)
-    /// for |r| <= 2h.
-    inline double
-    cosine_delta(const double r, const double h)
-    {
-      const double a = std::abs(r);
-      return a >= 2. * h ? 0. : (1. + std::cos(M_PI * a / (2. * h))) / (4. * h);
-    }
-
     /**
      * Transfer between Lagrangian markers and the finite-element velocity.
      *
      * 'regularized delta' (default): every marker X carries the weights
-     *   w_q = D(x_q - X) JxW_q   (D = product of cosine kernels, half-width
-     *                             2 h_e),
+     *   w_q = D(x_q - X) JxW_q   (D = tensor product of a 1D DeltaKernel of
+     *                             width h_e, the paper's cosine kernel by
+     *                             default; half-width kernel->support(h_e)),
      * at the quadrature points x_q of the cells its kernel covers, then
      * corrected by a linear factor so that the discrete weights integrate
      * 1 and (x - X) exactly (a quadrature over finite-element cells does
@@ -59,6 +55,16 @@ namespace cellfront
         point_evaluation
       };
 
+      /// `kernel_width` is the width parameter h_e of `kernel`;
+      /// `quadrature_points` the Gauss points per direction and cell on which
+      /// the regularized delta is sampled.
+      DeltaCoupling(const dealii::DoFHandler<dim>     &velocity_dofs,
+                    const Method                       method,
+                    const double                       kernel_width,
+                    const unsigned int                 quadrature_points,
+                    std::shared_ptr<const DeltaKernel> kernel);
+
+      /// The same with the paper's cosine kernel.
       DeltaCoupling(const dealii::DoFHandler<dim> &velocity_dofs,
                     const Method                   method,
                     const double                   kernel_width,
@@ -102,6 +108,22 @@ namespace cellfront
         return h;
       }
 
+      /// The half-width of the kernel's support in solver units,
+      /// kernel().support(kernel_width()): a marker affects the fluid only
+      /// closer than this in every direction.
+      double
+      support_radius() const
+      {
+        return delta_kernel->support(h);
+      }
+
+      /// The 1D kernel.
+      const DeltaKernel &
+      kernel() const
+      {
+        return *delta_kernel;
+      }
+
     private:
       struct CellEntry
       {
@@ -137,12 +159,13 @@ namespace cellfront
       void
       reinit_point_evaluation(const std::vector<dealii::Point<dim>> &markers);
 
-      const dealii::DoFHandler<dim> &dofs;
-      const Method                   method;
-      const double                   h;
-      const unsigned int             n_quadrature;
-      unsigned int                   n_markers = 0;
-      std::vector<CellEntry>         entries;
+      const dealii::DoFHandler<dim>           &dofs;
+      const Method                             method;
+      const double                             h;
+      const std::shared_ptr<const DeltaKernel> delta_kernel;
+      const unsigned int                       n_quadrature;
+      unsigned int                             n_markers = 0;
+      std::vector<CellEntry>                   entries;
     };
   } // namespace coupling
 } // namespace cellfront

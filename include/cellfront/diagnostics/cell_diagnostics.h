@@ -62,31 +62,31 @@ namespace cellfront
                       const Units       &units,
                       const bool         root);
 
-      /// One row per cell in cells.csv; `adhesion` (one summary per cell,
-      /// or empty) adds the bond columns.
+      /// One row per cell in cells.csv; `tensions` of every segment of all
+      /// fronts (front::membrane_forces()); `adhesion` (one summary per
+      /// cell, or empty) adds the bond columns.
       void
-      write_time_series(const double                                    time,
-                        const std::vector<front::Cell<dim>>            &cells,
+      write_time_series(const double                         time,
+                        const std::vector<front::Cell<dim>> &cells,
+                        const std::vector<double>           &tensions,
                         const std::vector<adhesion::MicrovilliSummary> &adhesion
                         = {});
 
-      /// Profiles, HDF5 and VTK of the fronts at output number `index`.
+      /// Profiles, HDF5 and VTK of the fronts at output number `index`, with
+      /// the tensions and total marker forces of the fronts as they are.
       void
-      write_fronts(const unsigned int                   index,
-                   const double                         time,
-                   const std::vector<front::Cell<dim>> &cells,
-                   const MarkerProfiles<dim>           &extra = {});
+      write_fronts(const unsigned int                         index,
+                   const double                               time,
+                   const std::vector<front::Cell<dim>>       &cells,
+                   const std::vector<double>                 &tensions,
+                   const std::vector<dealii::Tensor<1, dim>> &forces,
+                   const MarkerProfiles<dim>                 &extra = {});
 
       /// Measures of every cell's membrane at the last time series row.
       const std::vector<FrontMeasures<dim>> &
       last() const
       {
         return last_membrane;
-      }
-      const std::vector<dealii::Tensor<1, dim>> &
-      centroid_velocities() const
-      {
-        return velocities;
       }
 
     private:

@@ -58,6 +58,13 @@ namespace cellfront
                 const double      nucleus_density,
                 const double      nucleus_viscosity);
 
+      /// Forget the cells (their indicator goes out of scope).
+      void
+      clear_cells()
+      {
+        indicator = IndicatorFunction();
+      }
+
       /// True when rho and mu are the same everywhere and at all times.
       bool
       constant() const

@@ -35,6 +35,35 @@ namespace cellfront
       MembraneMechanics         nucleus_mechanics;
     };
 
+    /// Call visit(front, mechanics) for every front of the cells, in the
+    /// order all marker vectors use: membrane, then nucleus, cell by cell.
+    template <int dim, typename Visitor>
+    void
+    for_each_front(const std::vector<Cell<dim>> &cells, Visitor visit)
+    {
+      for (const auto &cell : cells)
+        {
+          visit(cell.membrane, cell.membrane_mechanics);
+          if (cell.nucleus)
+            visit(*cell.nucleus, cell.nucleus_mechanics);
+        }
+    }
+
+    /// The markers of all fronts of the cells, concatenated.
+    template <int dim>
+    std::vector<dealii::Point<dim>>
+    all_markers(const std::vector<Cell<dim>> &cells)
+    {
+      std::vector<dealii::Point<dim>> x;
+      for_each_front(cells,
+                     [&x](const Front<dim> &f, const MembraneMechanics &) {
+                       x.insert(x.end(),
+                                f.positions().begin(),
+                                f.positions().end());
+                     });
+      return x;
+    }
+
     /// Nodal forces (elastic, and bending where its rigidity is not zero)
     /// of one front added to `forces`; segment tensions to `tensions`.
     template <int dim>
@@ -51,6 +80,12 @@ namespace cellfront
     membrane_forces(const std::vector<Cell<dim>>        &cells,
                     std::vector<double>                 &tensions,
                     std::vector<dealii::Tensor<1, dim>> &forces);
+
+    /// The largest dT/deps of any membrane segment of the cells at its
+    /// current stretch (solver units): what limits an explicit time step.
+    template <int dim>
+    double
+    stiffest_segment(const std::vector<Cell<dim>> &cells);
 
     /**
      * The cells of a scene and the properties they share. Positions come as

@@ -1,0 +1,92 @@
+#pragma once
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <memory>
+#include <string>
+
+namespace cellfront
+{
+  namespace adhesion
+  {
+    /**
+     * The surface that carries the ligands, in metres. A microvillus bonds
+     * where its tip comes within a bond length of it; a bond is anchored at
+     * a point of it, named by a coordinate along it. One implementation per
+     * kind of wall, chosen by name (adhesion/ligand wall) through
+     * create_ligand_wall().
+     */
+    template <int dim>
+    class LigandWall
+    {
+    public:
+      virtual ~LigandWall() = default;
+
+      /// Distance of p from the wall, positive on the fluid's side.
+      virtual double
+      height(const dealii::Point<dim> &p) const = 0;
+
+      /// Unit normal into the fluid at the wall point closest to p.
+      virtual dealii::Tensor<1, dim>
+      normal(const dealii::Point<dim> &p) const = 0;
+
+      /// Coordinate along the wall (in the flow direction) of the wall point
+      /// closest to p: where a bond formed at p is anchored.
+      virtual double
+      coordinate(const dealii::Point<dim> &p) const = 0;
+
+      /// The wall point of an anchor coordinate.
+      virtual dealii::Point<dim>
+      anchor(const double coordinate) const = 0;
+    };
+
+    /// A plane wall of the channel: `origin` on it, `normal` into the fluid,
+    /// coordinates along +x (the flow direction).
+    template <int dim>
+    class PlaneLigandWall : public LigandWall<dim>
+    {
+    public:
+      PlaneLigandWall(const dealii::Point<dim>     &origin,
+                      const dealii::Tensor<1, dim> &normal);
+
+      double
+      height(const dealii::Point<dim> &p) const override
+      {
+        return (p - origin) * unit_normal;
+      }
+      dealii::Tensor<1, dim>
+      normal(const dealii::Point<dim> &) const override
+      {
+        return unit_normal;
+      }
+      double
+      coordinate(const dealii::Point<dim> &p) const override
+      {
+        return p[0];
+      }
+      dealii::Point<dim>
+      anchor(const double x) const override
+      {
+        dealii::Point<dim> a = origin;
+        a[0]                 = x;
+        return a;
+      }
+
+    private:
+      dealii::Point<dim>     origin;
+      dealii::Tensor<1, dim> unit_normal;
+    };
+
+    /// The names create_ligand_wall() knows, with "none" first, as a
+    /// Patterns::Selection string.
+    std::string
+    ligand_wall_names();
+
+    /// The wall of this name (a side of the channel) in a channel of height
+    /// `channel_height` [m].
+    template <int dim>
+    std::unique_ptr<LigandWall<dim>>
+    create_ligand_wall(const std::string &name, const double channel_height);
+  } // namespace adhesion
+} // namespace cellfront

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <deal.II/base/parameter_acceptor.h>
+
+#include <string>
+
+namespace cellfront
+{
+  namespace coupling
+  {
+    /// Choices of the front-fluid coupling, shared by all cells of a scene
+    /// (subsection "front coupling").
+    class CouplingParameters : public dealii::ParameterAcceptor
+    {
+    public:
+      CouplingParameters();
+
+      std::string  method              = "regularized delta";
+      std::string  kernel              = "cosine";
+      double       kernel_width_factor = 1.;
+      unsigned int quadrature_points   = 4;
+      std::string  indicator           = "smoothed distance";
+      double       band_margin         = 2.;
+      double       maximum_area_change = 0.05;
+      bool         conserve_area       = true;
+    };
+  } // namespace coupling
+} // namespace cellfront

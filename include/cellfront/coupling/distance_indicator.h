@@ -1,0 +1,62 @@
+#pragma once
+
+#include <cellfront/coupling/indicator.h>
+
+#include <boost/signals2/connection.hpp>
+
+namespace cellfront
+{
+  namespace coupling
+  {
+    /**
+     * Indicators from the signed distance to each front: a smoothed
+     * Heaviside H(-d) over [-eps, eps] ('smoothed distance', eps = the
+     * kernel's support radius), or the sharp inside test ('sharp distance',
+     * eps = 0).
+     *
+     * The material model asks for the same quadrature points several times a
+     * step (momentum and pressure assembly), and the distance costs
+     * O(markers) per point: values are computed once per mesh cell and
+     * step, and a cell whose centre lies farther than eps + half its
+     * diameter from a front takes the centre's side for all its points.
+     */
+    template <int dim>
+    class DistanceIndicator : public Indicator<dim>
+    {
+    public:
+      using typename Indicator<dim>::CellIterator;
+
+      DistanceIndicator(const dealii::Triangulation<dim> &triangulation,
+                        const double                      smoothing_width);
+      ~DistanceIndicator() override;
+
+      void
+      update(const std::vector<front::Cell<dim>> &cells) override;
+
+      void
+      values(const CellIterator                    &cell,
+             const std::vector<dealii::Point<dim>> &points,
+             std::vector<double>                   &cytoplasm,
+             std::vector<double>                   &nucleus) const override;
+
+    private:
+      void
+      evaluate(const CellIterator                    &cell,
+               const std::vector<dealii::Point<dim>> &points,
+               std::vector<double>                   &cytoplasm,
+               std::vector<double>                   &nucleus) const;
+
+      struct CachedCell
+      {
+        std::vector<dealii::Point<dim>> points;
+        std::vector<double>             cytoplasm, nucleus;
+      };
+
+      const dealii::Triangulation<dim>    &triangulation;
+      const double                         eps;
+      const std::vector<front::Cell<dim>> *cells = nullptr;
+      mutable std::vector<CachedCell>      cache;
+      boost::signals2::connection          mesh_changed;
+    };
+  } // namespace coupling
+} // namespace cellfront

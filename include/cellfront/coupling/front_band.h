@@ -1,0 +1,76 @@
+#pragma once
+
+#include <cellfront/front/cell_population.h>
+
+#include <deal.II/distributed/tria.h>
+
+#include <functional>
+#include <vector>
+
+namespace cellfront
+{
+  namespace coupling
+  {
+    /**
+     * The band of finest cells around every front: the kernel's support plus
+     * a margin. It refines the mesh to the finest level inside the band and
+     * coarsens outside, and knows when the fronts have moved far enough
+     * (half the margin) that the band must follow them.
+     */
+    template <int dim>
+    class FrontBand
+    {
+    public:
+      /// `width`: half-width of the band around a front (solver units);
+      /// `margin`: the part of it beyond the kernel's support.
+      FrontBand(const double       width,
+                const double       margin,
+                const unsigned int minimum_level,
+                const unsigned int maximum_level);
+
+      /// From any mesh: refine the band to the maximum level and coarsen
+      /// elsewhere down to the minimum level, one pass per level.
+      /// `around_mesh_change(true)` and `around_mesh_change(false)` run right
+      /// before and after each mesh change (solution transfer).
+      void
+      fit(dealii::parallel::distributed::Triangulation<dim> &triangulation,
+          const std::vector<front::Cell<dim>>               &cells,
+          const std::function<void(bool)> &around_mesh_change = {});
+
+      /// After needs_fit(): move the band with the fronts, in one pass.
+      void
+      follow(dealii::parallel::distributed::Triangulation<dim> &triangulation,
+             const std::vector<front::Cell<dim>>               &cells,
+             const std::function<void(bool)> &around_mesh_change);
+
+      /// True once a marker has moved by more than half the margin since the
+      /// last fit().
+      bool
+      needs_fit(const std::vector<front::Cell<dim>> &cells) const;
+
+      /// Passes of the last fit() (for the benchmarks).
+      unsigned int
+      last_passes() const
+      {
+        return passes;
+      }
+
+    private:
+      /// Flag and change the mesh once; true if a cell was to be refined.
+      bool
+      pass(dealii::parallel::distributed::Triangulation<dim> &triangulation,
+           const std::vector<front::Cell<dim>>               &cells,
+           const std::function<void(bool)> &around_mesh_change);
+      /// Set refinement and coarsening flags; returns {any refine flag, any
+      /// flag} over all ranks.
+      std::pair<bool, bool>
+      mark(dealii::parallel::distributed::Triangulation<dim> &triangulation,
+           const std::vector<front::Cell<dim>>               &cells) const;
+
+      const double                    width, margin;
+      const unsigned int              minimum_level, maximum_level;
+      std::vector<dealii::Point<dim>> markers_at_fit;
+      unsigned int                    passes = 0;
+    };
+  } // namespace coupling
+} // namespace cellfront

@@ -1,0 +1,163 @@
+#pragma once
+
+#include <cellfront/coupling/coupling_parameters.h>
+#include <cellfront/coupling/delta_coupling.h>
+#include <cellfront/front/cell_population.h>
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <memory>
+#include <vector>
+
+namespace cellfront
+{
+  namespace adhesion
+  {
+    template <int dim>
+    class CellAdhesion;
+  }
+
+  namespace coupling
+  {
+    /**
+     * The fronts of a scene's cells, immersed in the flow: their forces
+     * spread onto the momentum equation, their markers moved with the
+     * interpolated velocity (Heun's method, second order), and the checks
+     * that a step left them sound. All fronts live, replicated, on every
+     * rank. Marker vectors run over all fronts in the order of
+     * front::membrane_forces().
+     */
+    template <int dim>
+    class ImmersedFronts
+    {
+    public:
+      using VectorType = dealii::TrilinosWrappers::MPI::Vector;
+
+      /// Couple to the flow's velocity space (degree `degree`; its dofs may
+      /// not be distributed yet); `finest_cell` is the edge of the finest
+      /// cells: the kernel width follows from both.
+      ImmersedFronts(std::vector<front::Cell<dim>>  cells,
+                     const CouplingParameters      &parameters,
+                     const dealii::DoFHandler<dim> &velocity_dofs,
+                     const unsigned int             degree,
+                     const double                   finest_cell);
+
+      /// Stage "fronts": the coupling weights at X^n and u^n(X^n).
+      void
+      begin_step(const VectorType &velocity);
+
+      /// Stage "forces": membrane forces, plus the bonds' if `adhesion`, at
+      /// the current markers. Computed once per state of markers and bonds
+      /// (the diagnostics of the last step may have computed them already).
+      void
+      update_forces(const adhesion::CellAdhesion<dim> *adhesion);
+
+      /// Spread the forces of update_forces() onto a momentum right-hand
+      /// side (not compressed).
+      void
+      spread_forces(const dealii::AffineConstraints<double> &constraints,
+                    VectorType                              &rhs) const;
+
+      /// Stage "markers": move the markers with u^{n+1} (Heun), check the
+      /// fronts (throws with a clear message if a front tangles or its area
+      /// drifts more than allowed), then restore the areas if asked.
+      void
+      move_markers(const VectorType &new_velocity, const double dt);
+
+      const std::vector<front::Cell<dim>> &
+      cells() const
+      {
+        return cell_list;
+      }
+
+      /// Go back to fronts saved from cells() (a step is being retried).
+      void
+      restore(const std::vector<front::Cell<dim>> &saved);
+
+      /// Segment tensions; total, membrane and adhesion marker forces at the
+      /// current markers and bonds (from update_forces()).
+      const std::vector<double> &
+      tensions() const
+      {
+        return segment_tensions;
+      }
+      const std::vector<dealii::Tensor<1, dim>> &
+      forces() const
+      {
+        return marker_forces;
+      }
+      const std::vector<dealii::Tensor<1, dim>> &
+      membrane_forces() const
+      {
+        return elastic_forces;
+      }
+      const std::vector<dealii::Tensor<1, dim>> &
+      adhesion_forces() const
+      {
+        return bond_forces;
+      }
+
+      /// The membranes' stored energy (elastic and bending, all fronts), and
+      /// the work their forces did on the fluid since the start, int F . dX
+      /// along the markers' paths (trapezoidal rule over the states at which
+      /// forces were computed). Energy balance: E(t) - E(0) = -work(t), to
+      /// the rule's error O(dX^3) per step.
+      double
+      membrane_energy() const;
+      double
+      membrane_work() const
+      {
+        return work;
+      }
+
+      /// Kernel width parameter h_e, and how far the kernel reaches from a
+      /// marker.
+      double
+      kernel_width() const
+      {
+        return h_e;
+      }
+      double
+      support_radius() const
+      {
+        return coupling->support_radius();
+      }
+      /// The kernel that spreads and interpolates.
+      std::shared_ptr<const DeltaKernel>
+      kernel() const
+      {
+        return delta_kernel;
+      }
+
+    private:
+      void
+      set_all_markers(const std::vector<dealii::Point<dim>> &x);
+
+      std::vector<front::Cell<dim>>       cell_list;
+      const CouplingParameters           &parameters;
+      double                              h_e = 0.;
+      std::shared_ptr<const DeltaKernel>  delta_kernel;
+      std::unique_ptr<DeltaCoupling<dim>> coupling;
+
+      std::vector<dealii::Point<dim>>     markers_n;
+      std::vector<dealii::Tensor<1, dim>> velocity_n;
+
+      std::vector<double>                 segment_tensions;
+      std::vector<dealii::Tensor<1, dim>> marker_forces, elastic_forces,
+        bond_forces;
+      /// Markers and membrane forces of the last update_forces(), and the
+      /// work done along the path so far.
+      std::vector<dealii::Point<dim>>     work_markers;
+      std::vector<dealii::Tensor<1, dim>> work_forces;
+      double                              work = 0.;
+      /// The state the forces belong to: marker moves and bond versions.
+      unsigned long markers_version = 0;
+      long          forces_markers  = -1;
+      long          forces_bonds    = -1;
+    };
+  } // namespace coupling
+} // namespace cellfront

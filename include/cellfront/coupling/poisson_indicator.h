@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cellfront/coupling/indicator.h>
+
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <deal.II/fe/fe_q.h>
+
+#include <boost/signals2/connection.hpp>
+
+namespace cellfront
+{
+  namespace coupling
+  {
+    /**
+     * The paper's construction (Tryggvason et al.): lap I = div G with
+     * G = -sum_l D(x - x_l) n_l ds_l over the front segments, solved for a
+     * Q1 field on the flow's mesh at every update() (CG with AMG; matrix and
+     * preconditioner are rebuilt only when the mesh changes) and clipped to
+     * [0, 1]. I = 0 on the walls, and on inlet and outlet unless periodic.
+     */
+    template <int dim>
+    class PoissonIndicator : public Indicator<dim>
+    {
+    public:
+      using typename Indicator<dim>::CellIterator;
+
+      explicit PoissonIndicator(const IndicatorSetup<dim> &setup);
+      ~PoissonIndicator() override;
+
+      void
+      update(const std::vector<front::Cell<dim>> &cells) override;
+
+      void
+      values(const CellIterator                    &cell,
+             const std::vector<dealii::Point<dim>> &points,
+             std::vector<double>                   &cytoplasm,
+             std::vector<double>                   &nucleus) const override;
+
+    private:
+      void
+      setup_space();
+      void
+      solve(const std::vector<const front::Front<dim> *> &fronts,
+            dealii::TrilinosWrappers::MPI::Vector        &field);
+
+      const IndicatorSetup<dim>                 setup;
+      bool                                      space_valid = false;
+      dealii::FE_Q<dim>                         fe{1};
+      dealii::DoFHandler<dim>                   dofs;
+      dealii::AffineConstraints<double>         constraints;
+      dealii::TrilinosWrappers::SparseMatrix    matrix;
+      dealii::TrilinosWrappers::PreconditionAMG preconditioner;
+      dealii::TrilinosWrappers::MPI::Vector     cytoplasm_field, nucleus_field;
+      boost::signals2::connection               mesh_changed;
+    };
+  } // namespace coupling
+} // namespace cellfront

@@ -1,0 +1,74 @@
+#pragma once
+
+#include <cellfront/adhesion/microvilli.h>
+#include <cellfront/core/channel_mesh.h>
+#include <cellfront/core/convergence_study.h>
+#include <cellfront/core/mesh_adaptation.h>
+#include <cellfront/core/simulation_control.h>
+#include <cellfront/core/units.h>
+#include <cellfront/coupling/coupling_parameters.h>
+#include <cellfront/flow/boundary_conditions.h>
+#include <cellfront/flow/flow_parameters.h>
+#include <cellfront/flow/material_model.h>
+#include <cellfront/front/cell_population.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_acceptor.h>
+#include <deal.II/base/parsed_function.h>
+
+namespace cellfront
+{
+  namespace scene
+  {
+    /**
+     * A scene: its parameters (declaring one Scene declares the whole
+     * parameter file), and its runs: one, or a convergence study of several
+     * with the mesh refined or the time step halved. Each run builds the
+     * channel, the flow and, if the scene has cells, their fronts, and steps
+     * through time (scene.cc, Scene::Run::step: the stages of one time step
+     * in order).
+     */
+    template <int dim>
+    class Scene
+    {
+    public:
+      explicit Scene(const MPI_Comm mpi_communicator);
+
+      /// Call after ParameterAcceptor::initialize(): derive the scales and
+      /// check the parameters against each other, before any work.
+      void
+      setup();
+
+      /// Run the scene; returns false when a convergence check failed.
+      bool
+      run();
+
+    private:
+      class Run;
+
+      MPI_Comm                   mpi_communicator;
+      dealii::ConditionalOStream pcout;
+      dealii::ConditionalOStream verbose_out;
+
+      Units                         units;
+      SimulationControl             control;
+      ChannelMesh<dim>              mesh;
+      MeshAdaptation                adaptation;
+      flow::MaterialModel<dim>      material;
+      flow::BoundaryConditions<dim> boundary_conditions;
+      flow::FlowParameters          flow_parameters;
+      ConvergenceStudy              study;
+      front::CellPopulation<dim>    cell_population;
+      coupling::CouplingParameters  coupling_parameters;
+      adhesion::AdhesionParameters  adhesion_parameters;
+
+      using ParsedFunction = dealii::ParameterAcceptorProxy<
+        dealii::Functions::ParsedFunction<dim>>;
+      ParsedFunction initial_velocity;
+      ParsedFunction initial_pressure;
+      ParsedFunction body_force;
+      ParsedFunction exact_velocity;
+      ParsedFunction exact_pressure;
+    };
+  } // namespace scene
+} // namespace cellfront

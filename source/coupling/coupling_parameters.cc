@@ -1,0 +1,84 @@
+#include <cellfront/coupling/coupling_parameters.h>
+#include <cellfront/coupling/delta_kernel.h>
+#include <cellfront/coupling/indicator.h>
+
+namespace cellfront
+{
+  namespace coupling
+  {
+    using namespace dealii;
+
+    CouplingParameters::CouplingParameters()
+      : ParameterAcceptor("/front coupling")
+    {
+      add_parameter("method",
+                    method,
+                    "regularized delta: the paper's cosine kernel (eq. 6) as "
+                    "a quadrature over the finite-element cells, moment-"
+                    "corrected. point evaluation: u_h(X) and point loads, no "
+                    "regularization.",
+                    this->prm,
+                    Patterns::Selection("regularized delta|point evaluation"));
+      add_parameter("kernel",
+                    kernel,
+                    "The 1D regularized delta of 'regularized delta' (its "
+                    "tensor product in 2D). cosine: the paper's eq. (6), "
+                    "support 2 h_e. peskin 4-point: Peskin (2002), support "
+                    "2 h_e, with the even-odd condition. roma 3-point: Roma, "
+                    "Peskin & Berger (1999), support 1.5 h_e. The band, the "
+                    "smoothed indicator and the stress probe follow the "
+                    "kernel's support.",
+                    this->prm,
+                    Patterns::Selection(delta_kernel_names()));
+      add_parameter("kernel width factor",
+                    kernel_width_factor,
+                    "h_e of eq. (6) in units of the velocity node spacing of "
+                    "the finest cells, h_cell / degree (Q2: half a cell).",
+                    this->prm,
+                    Patterns::Double(0.25, 8));
+      add_parameter("quadrature points",
+                    quadrature_points,
+                    "Gauss points per direction and cell for the kernel "
+                    "quadrature.",
+                    this->prm,
+                    Patterns::Integer(1, 10));
+      add_parameter("indicator",
+                    indicator,
+                    "How rho and mu see the cells. smoothed distance: a "
+                    "smoothed Heaviside of the signed distance to the front, "
+                    "over 2 h_e on each side. sharp distance: the exact "
+                    "inside/outside test at each quadrature point. poisson: "
+                    "the paper's construction (Tryggvason), lap I = div G "
+                    "with G = -sum_l D(x - x_l) n_l ds_l over the segments, "
+                    "solved for a Q1 field each step and clipped to [0, 1].",
+                    this->prm,
+                    Patterns::Selection(
+                      "smoothed distance|sharp distance|poisson"));
+      add_parameter("band margin",
+                    band_margin,
+                    "Finest cells beyond the kernel support kept around every "
+                    "front; the mesh is rebuilt when a marker has moved half "
+                    "this far.",
+                    this->prm,
+                    Patterns::Double(0.5, 20));
+      add_parameter(
+        "conserve area",
+        conserve_area,
+        "After every step, move the markers of each front along their "
+        "normals by one common distance that restores the front's reference "
+        "area. The fluids are incompressible, but the interpolated velocity "
+        "is divergence-free only to the discretization error, so without "
+        "this a front loses about 0.1-1% of its area over a run "
+        "(doc/capsule_shear.md, 'Area conservation').",
+        this->prm);
+      add_parameter("maximum area change",
+                    maximum_area_change,
+                    "Stop when a front's area differs from its reference area "
+                    "by more than this fraction (with 'conserve area': after "
+                    "one step, before the correction, so an unstable step is "
+                    "still caught).",
+                    this->prm,
+                    Patterns::Double(0, 1));
+    }
+  } // namespace coupling
+} // namespace cellfront

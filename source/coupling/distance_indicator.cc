@@ -1,0 +1,126 @@
+#include <cellfront/coupling/distance_indicator.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace cellfront
+{
+  namespace coupling
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      /// Smoothed Heaviside of s over [-eps, eps] (eps = 0: sharp).
+      double
+      heaviside(const double s, const double eps)
+      {
+        if (s <= -eps)
+          return 0.;
+        if (s >= eps)
+          return 1.;
+        return 0.5 * (1. + s / eps + std::sin(M_PI * s / eps) / M_PI);
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    DistanceIndicator<dim>::DistanceIndicator(
+      const Triangulation<dim> &triangulation,
+      const double              smoothing_width)
+      : triangulation(triangulation)
+      , eps(smoothing_width)
+    {
+      // Cached values belong to a mesh: forget them when it changes.
+      mesh_changed = triangulation.signals.any_change.connect([this]() {
+        cache.clear();
+      });
+    }
+
+
+
+    template <int dim>
+    DistanceIndicator<dim>::~DistanceIndicator()
+    {
+      mesh_changed.disconnect();
+    }
+
+
+
+    template <int dim>
+    void
+    DistanceIndicator<dim>::update(const std::vector<front::Cell<dim>> &c)
+    {
+      cells = &c;
+      cache.clear();
+    }
+
+
+
+    template <int dim>
+    void
+    DistanceIndicator<dim>::values(const CellIterator            &cell,
+                                   const std::vector<Point<dim>> &points,
+                                   std::vector<double>           &cytoplasm,
+                                   std::vector<double>           &nucleus) const
+    {
+      Assert(cells, ExcMessage("DistanceIndicator::update() was not called."));
+      if (cache.empty())
+        cache.resize(triangulation.n_active_cells());
+      CachedCell &entry = cache[cell->active_cell_index()];
+      if (entry.points != points)
+        {
+          evaluate(cell, points, entry.cytoplasm, entry.nucleus);
+          entry.points = points;
+        }
+      cytoplasm = entry.cytoplasm;
+      nucleus   = entry.nucleus;
+    }
+
+
+
+    template <int dim>
+    void
+    DistanceIndicator<dim>::evaluate(const CellIterator            &cell,
+                                     const std::vector<Point<dim>> &points,
+                                     std::vector<double>           &cytoplasm,
+                                     std::vector<double> &nucleus) const
+    {
+      cytoplasm.assign(points.size(), 0.);
+      nucleus.assign(points.size(), 0.);
+      const Point<dim> centre   = cell->center();
+      const double     half_box = 0.5 * cell->diameter();
+      const auto       add
+        = [&](const front::Front<dim> &f, std::vector<double> &values) {
+            // Skip cells whose box misses the front's box widened by eps.
+            const auto box = f.bounding_box();
+            for (unsigned int d = 0; d < dim; ++d)
+              if (centre[d] + half_box < box.first[d] - eps
+                  || centre[d] - half_box > box.second[d] + eps)
+                return;
+            const double d_centre = f.signed_distance(centre);
+            if (std::abs(d_centre) > eps + half_box)
+              {
+                // The whole cell lies on one side, beyond the smoothing.
+                if (d_centre < 0)
+                  std::fill(values.begin(), values.end(), 1.);
+                return;
+              }
+            for (unsigned int q = 0; q < points.size(); ++q)
+              values[q]
+                = std::min(1.,
+                           values[q]
+                             + heaviside(-f.signed_distance(points[q]), eps));
+          };
+      for (const auto &c : *cells)
+        {
+          add(c.membrane, cytoplasm);
+          if (c.nucleus)
+            add(*c.nucleus, nucleus);
+        }
+    }
+
+    template class DistanceIndicator<2>;
+  } // namespace coupling
+} // namespace cellfront

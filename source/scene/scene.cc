@@ -1,0 +1,808 @@
+#include <cellfront/adhesion/cell_adhesion.h>
+#include <cellfront/core/error_message.h>
+#include <cellfront/core/field_output.h>
+#include <cellfront/core/scaled_function.h>
+#include <cellfront/core/time_step_controller.h>
+#include <cellfront/coupling/front_band.h>
+#include <cellfront/coupling/immersed_fronts.h>
+#include <cellfront/coupling/indicator.h>
+#include <cellfront/diagnostics/cell_diagnostics.h>
+#include <cellfront/diagnostics/detachment_monitor.h>
+#include <cellfront/diagnostics/stress_probe.h>
+#include <cellfront/flow/navier_stokes_projection.h>
+#include <cellfront/scene/scene.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/base/utilities.h>
+
+#include <deal.II/distributed/tria.h>
+
+#include <deal.II/numerics/vector_tools.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+namespace cellfront
+{
+  namespace scene
+  {
+    using namespace dealii;
+
+    /**
+     * One run of a scene: the channel, the flow, the cells and the time loop
+     * over them. Everything a run creates lives here and dies with it.
+     */
+    template <int dim>
+    class Scene<dim>::Run
+    {
+    public:
+      Run(Scene &scene, const unsigned int cycle);
+      ~Run();
+
+      /// The time loop; returns true if it stopped at a steady state.
+      bool
+      run();
+
+    private:
+      /// Everything a step changes, to go back to when it fails.
+      struct State
+      {
+        typename flow::NavierStokesProjection<dim>::State flow;
+        std::vector<front::Cell<dim>>                     cells;
+        typename adhesion::CellAdhesion<dim>::State       bonds;
+      };
+
+      void
+      step(const double dt);
+      /// The largest step that the stability estimates allow.
+      double
+      stability_limit() const;
+      State
+      save() const;
+      void
+      restore(const State &state);
+      /// Time series, output files and the progress line after a step.
+      void
+      observe();
+      /// Move the band with the fronts, or adapt to the flow's error.
+      void
+      adapt();
+      void
+      write_output(const bool last_good = false);
+      void
+      report() const;
+      void
+      compute_errors();
+
+      Scene             &scene;
+      const unsigned int cycle;
+      TimerOutput        timer;
+      Timer              wall_clock;
+
+      parallel::distributed::Triangulation<dim>          triangulation;
+      std::unique_ptr<ScaledFunction<dim>>               force;
+      std::unique_ptr<flow::NavierStokesProjection<dim>> solver;
+      TimeStepController                                 clock;
+
+      // The cells (all null in a scene without cells).
+      std::unique_ptr<coupling::ImmersedFronts<dim>> fronts;
+      std::unique_ptr<coupling::Indicator<dim>>      indicator;
+      std::unique_ptr<adhesion::CellAdhesion<dim>>   adhesion;
+      std::unique_ptr<coupling::FrontBand<dim>>      band;
+
+      FieldOutput<dim>                                   fields;
+      unsigned int                                       output_index = 0;
+      std::unique_ptr<diagnostics::CellDiagnostics<dim>> cell_diagnostics;
+      diagnostics::DetachmentMonitor                     detachment;
+      /// D of the first cell over the run, for the end-of-run report.
+      std::vector<double> deformation_history;
+      /// The membranes' energy at the start.
+      double initial_energy = 0.;
+      bool   steady         = false;
+    };
+
+
+
+    template <int dim>
+    Scene<dim>::Run::Run(Scene &s, const unsigned int cycle)
+      : scene(s)
+      , cycle(cycle)
+      , timer(s.mpi_communicator,
+              s.verbose_out,
+              s.control.quiet() ? TimerOutput::never : TimerOutput::summary,
+              TimerOutput::wall_times)
+      , wall_clock(s.mpi_communicator, true)
+      , triangulation(s.mpi_communicator,
+                      Triangulation<dim>::limit_level_difference_at_vertices)
+      , clock(s.control, s.units, s.study.refine == "time" ? cycle : 0)
+      , fields(s.control.output_directory,
+               s.control.output_name
+                 + (s.study.n_cycles > 1 ?
+                      "-cycle" + Utilities::int_to_string(cycle, 2) :
+                      std::string()),
+               s.units)
+      , detachment(s.control.stop_after_detachment / s.units.time_scale)
+    {
+      const Units &units = scene.units;
+      const bool   space = scene.study.refine == "space";
+      scene.mesh.create(triangulation,
+                        units,
+                        scene.boundary_conditions.periodic_in_x(),
+                        space ? cycle : 0);
+
+      force  = std::make_unique<ScaledFunction<dim>>(scene.body_force,
+                                                    units,
+                                                    units.force_density_scale);
+      solver = std::make_unique<flow::NavierStokesProjection<dim>>(
+        triangulation,
+        scene.flow_parameters,
+        scene.boundary_conditions,
+        scene.material,
+        scene.flow_parameters.use_body_force ? force.get() : nullptr,
+        timer);
+
+      if (!scene.cell_population.empty())
+        {
+          const unsigned int finest_level
+            = scene.adaptation.front_band() ?
+                scene.adaptation.maximum_level :
+                scene.mesh.initial_global_refinement + (space ? cycle : 0);
+          const double h_cell = scene.mesh.cell_size(finest_level, units);
+          fronts              = std::make_unique<coupling::ImmersedFronts<dim>>(
+            scene.cell_population.create(units),
+            scene.coupling_parameters,
+            solver->velocity_dof_handler(),
+            scene.flow_parameters.velocity_degree,
+            h_cell);
+          if (scene.adhesion_parameters.enabled())
+            adhesion = std::make_unique<adhesion::CellAdhesion<dim>>(
+              fronts->cells(),
+              scene.adhesion_parameters,
+              scene.mesh.height(units) * units.length_scale * 1e-6,
+              units);
+          const auto &cells = scene.cell_population;
+          scene.material.set_cells(
+            [this](const typename Triangulation<dim>::active_cell_iterator &c,
+                   const std::vector<Point<dim>> &points,
+                   std::vector<double>           &cytoplasm,
+                   std::vector<double>           &nucleus) {
+              indicator->values(c, points, cytoplasm, nucleus);
+            },
+            cells.cytoplasm_density,
+            cells.cytoplasm_viscosity,
+            cells.has_nucleus() ? cells.nucleus_density :
+                                  cells.cytoplasm_density,
+            cells.has_nucleus() ? cells.nucleus_viscosity :
+                                  cells.cytoplasm_viscosity);
+          // Equal fluids: no indicator is built or evaluated.
+          if (!scene.material.constant())
+            {
+              coupling::IndicatorSetup<dim> setup;
+              setup.triangulation  = &triangulation;
+              setup.support_radius = fronts->support_radius();
+              setup.kernel         = fronts->kernel();
+              setup.kernel_width   = fronts->kernel_width();
+              setup.quadrature_points
+                = scene.coupling_parameters.quadrature_points;
+              setup.periodic_in_x = scene.boundary_conditions.periodic_in_x();
+              indicator           = coupling::create_indicator<dim>(
+                scene.coupling_parameters.indicator,
+                setup);
+            }
+          solver->set_force_callback(
+            [this](
+              const AffineConstraints<double> &constraints,
+              typename flow::NavierStokesProjection<dim>::VectorType &rhs) {
+              fronts->spread_forces(constraints, rhs);
+            });
+          if (scene.adaptation.front_band())
+            {
+              band = std::make_unique<coupling::FrontBand<dim>>(
+                fronts->support_radius()
+                  + scene.coupling_parameters.band_margin * h_cell,
+                scene.coupling_parameters.band_margin * h_cell,
+                scene.adaptation.minimum_level,
+                scene.adaptation.maximum_level);
+              band->fit(triangulation, fronts->cells());
+            }
+        }
+      solver->setup_dofs();
+
+      ScaledFunction<dim> u0(scene.initial_velocity,
+                             units,
+                             units.velocity_scale);
+      ScaledFunction<dim> p0(scene.initial_pressure, units, units.stress_scale);
+      solver->set_initial_conditions(u0, p0, clock.time());
+
+      scene.verbose_out << "Cycle " << cycle << ": "
+                        << triangulation.n_global_active_cells() << " cells, "
+                        << solver->n_dofs() << " dofs, ";
+      if (clock.automatic())
+        scene.verbose_out << "automatic time step";
+      else
+        scene.verbose_out << clock.planned_steps()
+                          << " steps of dt = " << clock.last_step() << " ["
+                          << units.time_unit() << "]";
+      scene.verbose_out << std::endl;
+
+      if (fronts)
+        {
+          fronts->update_forces(adhesion.get());
+          initial_energy = fronts->membrane_energy();
+          cell_diagnostics
+            = std::make_unique<diagnostics::CellDiagnostics<dim>>(
+              scene.control.output_directory,
+              units,
+              Utilities::MPI::this_mpi_process(scene.mpi_communicator) == 0);
+          const auto a = adhesion ? adhesion->summaries(fronts->cells()) :
+                                    std::vector<adhesion::MicrovilliSummary>();
+          cell_diagnostics->write_time_series(clock.time(),
+                                              fronts->cells(),
+                                              fronts->tensions(),
+                                              a);
+          for (unsigned int i = 0; i < a.size(); ++i)
+            scene.pcout << "cell " << i << ": " << a[i].bonded
+                        << " bonded microvilli at the start, "
+                        << std::lround(a[i].bonds) << " bonds" << std::endl;
+        }
+      if (scene.control.output_interval > 0)
+        write_output();
+    }
+
+
+
+    template <int dim>
+    Scene<dim>::Run::~Run()
+    {
+      // The material model must not call into the indicator after this.
+      scene.material.clear_cells();
+    }
+
+
+
+    // One time step, stage by stage (doc/architecture.md, "One time step").
+    template <int dim>
+    void
+    Scene<dim>::Run::step(const double dt)
+    {
+      if (fronts)
+        {
+          TimerOutput::Scope scope(timer, "fronts");
+          // Fronts: coupling weights at X^n, u^n(X^n).
+          fronts->begin_step(solver->velocity());
+          // Indicators, which rho and mu read during the flow step.
+          if (indicator)
+            indicator->update(fronts->cells());
+          // Forces: membrane and bonds at X^n (spread by the flow step).
+          fronts->update_forces(adhesion.get());
+        }
+      // Flow: velocity, pressure, correction.
+      solver->advance(dt);
+      if (fronts)
+        {
+          TimerOutput::Scope scope(timer, "fronts");
+          // Markers: Heun with u^n(X^n) and u^{n+1}(X*); checks; areas.
+          fronts->move_markers(solver->velocity(), dt);
+          // Adhesion: bonds evolve, break and form at X^{n+1}.
+          if (adhesion)
+            adhesion->advance(fronts->cells(), dt);
+        }
+    }
+
+
+
+    template <int dim>
+    bool
+    Scene<dim>::Run::run()
+    {
+      while (!clock.finished() && !steady && !detachment.done())
+        {
+          const State last_good = save();
+          double      dt        = clock.next(stability_limit());
+          for (bool done = false; !done;)
+            try
+              {
+                step(dt);
+                done = true;
+              }
+            catch (const std::exception &e)
+              {
+                restore(last_good);
+                const std::string reason
+                  = "the run stopped at step "
+                    + std::to_string(clock.steps() + 1)
+                    + " (t = " + std::to_string(solver->time()) + " ["
+                    + scene.units.time_unit() + "]): " + error_message(e);
+                try
+                  {
+                    dt = clock.retry(reason);
+                    scene.verbose_out << "step " << clock.steps() + 1
+                                      << " failed (" << error_message(e)
+                                      << "); retried at dt = " << dt
+                                      << std::endl;
+                  }
+                catch (const std::exception &)
+                  {
+                    write_output(/*last_good=*/true);
+                    throw std::runtime_error(
+                      reason + "\nThe last good state (t = "
+                      + std::to_string(solver->time()) + ") was written to "
+                      + scene.control.output_directory + "/"
+                      + scene.control.output_name + "-last-good.");
+                  }
+              }
+          clock.accept();
+          observe();
+          adapt();
+        }
+      report();
+      if (scene.study.errors_wanted())
+        compute_errors();
+      return steady;
+    }
+
+
+
+    template <int dim>
+    double
+    Scene<dim>::Run::stability_limit() const
+    {
+      if (!clock.automatic())
+        return std::numeric_limits<double>::infinity();
+      const SimulationControl &control = scene.control;
+      double                   limit = std::numeric_limits<double>::infinity();
+      const double             h     = solver->minimal_cell_size();
+      // Convection is explicit: CFL.
+      const double u_max = solver->velocity().linfty_norm();
+      if (u_max > 0)
+        limit = control.maximum_cfl * h / u_max;
+      // The membrane force is explicit: dt <= c mu h / max dT/deps, with the
+      // mean viscosity of the fluids on both sides (solver units: mu0 = 1).
+      if (fronts)
+        {
+          const double mu = 0.5
+                            * (1.
+                               + scene.cell_population.cytoplasm_viscosity
+                                   / scene.material.reference_viscosity());
+          const double stiffest = front::stiffest_segment(fronts->cells());
+          if (stiffest > 0)
+            limit
+              = std::min(limit, control.membrane_stability * mu * h / stiffest);
+        }
+      return limit;
+    }
+
+
+
+    template <int dim>
+    typename Scene<dim>::Run::State
+    Scene<dim>::Run::save() const
+    {
+      State s{solver->save_state(), {}, {}};
+      if (fronts)
+        s.cells = fronts->cells();
+      if (adhesion)
+        s.bonds = adhesion->save();
+      return s;
+    }
+
+
+
+    template <int dim>
+    void
+    Scene<dim>::Run::restore(const State &s)
+    {
+      solver->restore_state(s.flow);
+      if (fronts)
+        fronts->restore(s.cells);
+      if (adhesion)
+        adhesion->restore(s.bonds);
+    }
+
+
+
+    template <int dim>
+    void
+    Scene<dim>::Run::observe()
+    {
+      const SimulationControl &control = scene.control;
+      const Units             &units   = scene.units;
+      const unsigned int       done    = clock.steps();
+      if (fronts)
+        {
+          fronts->update_forces(adhesion.get());
+          const auto a = adhesion ? adhesion->summaries(fronts->cells()) :
+                                    std::vector<adhesion::MicrovilliSummary>();
+          cell_diagnostics->write_time_series(solver->time(),
+                                              fronts->cells(),
+                                              fronts->tensions(),
+                                              a);
+          deformation_history.push_back(cell_diagnostics->last()[0].D);
+          if (adhesion)
+            detachment.update(solver->time(), a);
+        }
+      if (control.steady_state_tolerance > 0
+          && solver->relative_change() < control.steady_state_tolerance)
+        steady = true;
+
+      const bool last = clock.finished() || steady || detachment.done();
+      if (control.progress_interval > 0
+          && (done % control.progress_interval == 0 || last))
+        {
+          const double       elapsed = wall_clock.wall_time();
+          std::ostringstream line;
+          line << "step " << std::setw(6) << done << "  t = " << std::scientific
+               << std::setprecision(4) << solver->time() << " ["
+               << units.time_unit() << "]";
+          if (units.physical())
+            line << " (" << solver->time() * units.time_scale * 1e3 << " ms)";
+          if (fronts)
+            line << std::setprecision(3)
+                 << "  D = " << cell_diagnostics->last()[0].D
+                 << "  area change = " << std::setprecision(2)
+                 << cell_diagnostics->last()[0].area_change;
+          line << std::setprecision(2) << "  dt = " << clock.last_step()
+               << "  CFL = " << solver->cfl_number()
+               << "  du/dt = " << solver->relative_change()
+               << "  iterations u/p = " << solver->velocity_iterations() << "/"
+               << solver->pressure_iterations()
+               << "  retries step/AMG = " << clock.retries() << "/"
+               << solver->preconditioner_retries()
+               << "  dofs = " << solver->n_dofs() << std::fixed
+               << std::setprecision(1) << "  wall = " << elapsed << " s";
+          if (!clock.automatic())
+            line << "  left ~ "
+                 << elapsed / done * (clock.planned_steps() - done) << " s";
+          scene.verbose_out << line.str() << std::endl;
+        }
+      if (control.output_interval > 0
+          && (done % control.output_interval == 0 || last))
+        write_output();
+    }
+
+
+
+    template <int dim>
+    void
+    Scene<dim>::Run::adapt()
+    {
+      if (clock.finished() || steady || detachment.done())
+        return;
+      const auto transfer = [this](const bool before) {
+        if (before)
+          solver->prepare_for_mesh_change();
+        else
+          solver->finish_mesh_change();
+      };
+      if (band && band->needs_fit(fronts->cells()))
+        {
+          TimerOutput::Scope scope(timer, "adapt mesh");
+          band->follow(triangulation, fronts->cells(), transfer);
+        }
+      if (scene.adaptation.due(clock.steps()))
+        {
+          TimerOutput::Scope scope(timer, "adapt mesh");
+          Vector<float>      indicators;
+          solver->estimate_error(indicators);
+          scene.adaptation.mark_cells(triangulation, indicators);
+          triangulation.prepare_coarsening_and_refinement();
+          transfer(true);
+          triangulation.execute_coarsening_and_refinement();
+          transfer(false);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    Scene<dim>::Run::write_output(const bool last_good)
+    {
+      if (fronts && !last_good)
+        {
+          diagnostics::MarkerProfiles<dim> profiles;
+          if (adhesion)
+            profiles.adhesion_force = fronts->adhesion_forces();
+          profiles.fluid_tangential_stress
+            = diagnostics::fluid_tangential_stress(
+              solver->velocity_dof_handler(),
+              solver->velocity(),
+              fronts->cells(),
+              fronts->support_radius(),
+              scene.material.constant_viscosity());
+          cell_diagnostics->write_fronts(output_index,
+                                         solver->time(),
+                                         fronts->cells(),
+                                         fronts->tensions(),
+                                         fronts->membrane_forces(),
+                                         profiles);
+        }
+      if (last_good)
+        fields.write(solver->velocity_dof_handler(),
+                     solver->velocity(),
+                     solver->pressure_dof_handler(),
+                     solver->pressure(),
+                     solver->time(),
+                     0,
+                     false,
+                     "-last-good");
+      else
+        fields.write(solver->velocity_dof_handler(),
+                     solver->velocity(),
+                     solver->pressure_dof_handler(),
+                     solver->pressure(),
+                     solver->time(),
+                     output_index++);
+    }
+
+
+
+    template <int dim>
+    void
+    Scene<dim>::Run::report() const
+    {
+      const Units &units = scene.units;
+      auto        &pcout = scene.pcout;
+      char         line[256];
+      if (fronts)
+        {
+          // What the cells did, in few digits (the tests compare this).
+          const auto &m = cell_diagnostics->last();
+          for (unsigned int i = 0; i < m.size(); ++i)
+            {
+              std::snprintf(line,
+                            sizeof(line),
+                            "cell %u at t = %.3g [%s]: D = %.3f, theta/pi = "
+                            "%.3f, area change = %.1e\n",
+                            i,
+                            solver->time(),
+                            units.time_unit().c_str(),
+                            m[i].D,
+                            m[i].theta / M_PI,
+                            // Below 1e-9 a change is solver tolerance or
+                            // round-off (the area correction): 0.
+                            std::abs(m[i].area_change) < 1e-9 ?
+                              0. :
+                              m[i].area_change);
+              pcout << line;
+            }
+          // Energy balance of the membranes: what they store plus what
+          // their forces did on the fluid is conserved (to the trapezoidal
+          // rule over the marker paths, O(dX^3) per step).
+          {
+            const double stored = fronts->membrane_energy() - initial_energy;
+            const double work   = fronts->membrane_work();
+            const double scale  = std::max(std::abs(stored), std::abs(work));
+            const double mismatch
+              = scale > 0 ? std::abs(stored + work) / scale : 0.;
+            scene.verbose_out << "membrane energy change " << stored
+                              << ", work of the membrane forces on the fluid "
+                              << work << ", relative mismatch " << mismatch
+                              << std::endl;
+            std::snprintf(line,
+                          sizeof(line),
+                          "membrane energy change %.3e [solver units]; "
+                          "energy + work on the fluid conserved to 1e-3: "
+                          "%s\n",
+                          stored,
+                          mismatch <= 1e-3 ? "yes" : "NO");
+            pcout << line;
+          }
+          if (!deformation_history.empty())
+            {
+              pcout << "cell 0 D at 1/4, 1/2, 3/4 and all of the run:";
+              const unsigned int n = deformation_history.size();
+              for (const double f : {0.25, 0.5, 0.75, 1.})
+                {
+                  const unsigned int k = std::min<unsigned int>(
+                    n - 1,
+                    static_cast<unsigned int>(std::lround(f * n)) - 1);
+                  std::snprintf(line,
+                                sizeof(line),
+                                " %.3f",
+                                deformation_history[k]);
+                  pcout << line;
+                }
+              pcout << std::endl;
+            }
+        }
+      if (adhesion)
+        {
+          const auto a = adhesion->summaries(fronts->cells());
+          for (unsigned int i = 0; i < a.size(); ++i)
+            {
+              std::snprintf(line,
+                            sizeof(line),
+                            "cell %u: %u bonded microvilli at the end; %u "
+                            "clusters formed after the start, %u broken, "
+                            "%u of them rearmost; first rupture at the "
+                            "trailing edge: %s\n",
+                            i,
+                            a[i].bonded,
+                            a[i].formed,
+                            a[i].ruptures,
+                            a[i].trailing_ruptures,
+                            a[i].ruptures == 0          ? "none" :
+                            a[i].first_rupture_trailing ? "yes" :
+                                                          "no");
+              pcout << line;
+            }
+          if (detachment.detached())
+            {
+              std::snprintf(line,
+                            sizeof(line),
+                            "detached: contact time t_c = %.3g [%s]",
+                            detachment.detachment_time(),
+                            units.time_unit().c_str());
+              pcout << line;
+              if (units.physical())
+                {
+                  std::snprintf(line,
+                                sizeof(line),
+                                " = %.3g ms",
+                                detachment.detachment_time() * units.time_scale
+                                  * 1e3);
+                  pcout << line;
+                }
+              pcout << std::endl;
+            }
+          else
+            pcout << "not detached at the end" << std::endl;
+        }
+      if (scene.control.steady_state_tolerance > 0)
+        pcout << "Cycle " << cycle << ": steady state "
+              << (steady ? "reached" : "NOT reached") << std::endl;
+      scene.verbose_out << "Cycle " << cycle << ": " << clock.steps()
+                        << " steps (" << clock.retries()
+                        << " retried at half the step), " << solver->n_dofs()
+                        << " dofs, " << solver->momentum_matrix_assemblies()
+                        << " momentum matrix assemblies, "
+                        << solver->preconditioner_builds() << " AMG builds ("
+                        << solver->preconditioner_retries()
+                        << " after a failed solve), wall time "
+                        << wall_clock.wall_time() << " s" << std::endl;
+    }
+
+
+
+    template <int dim>
+    void
+    Scene<dim>::Run::compute_errors()
+    {
+      const Units        &units = scene.units;
+      ScaledFunction<dim> u_exact(scene.exact_velocity,
+                                  units,
+                                  units.velocity_scale);
+      ScaledFunction<dim> p_exact(scene.exact_pressure,
+                                  units,
+                                  units.stress_scale);
+      u_exact.set_time(solver->time());
+      p_exact.set_time(solver->time());
+      if (scene.boundary_conditions.pressure_has_null_space())
+        solver->match_pressure_mean(p_exact);
+
+      const auto l2_error = [&](const DoFHandler<dim> &dofs,
+                                const auto            &vector,
+                                const Function<dim>   &exact) {
+        Vector<float> cellwise(triangulation.n_active_cells());
+        VectorTools::integrate_difference(dofs,
+                                          vector,
+                                          exact,
+                                          cellwise,
+                                          QGauss<dim>(dofs.get_fe().degree + 2),
+                                          VectorTools::L2_norm);
+        return VectorTools::compute_global_error(triangulation,
+                                                 cellwise,
+                                                 VectorTools::L2_norm);
+      };
+      ConvergenceStudy::Row row;
+      row.cells     = triangulation.n_global_active_cells();
+      row.dofs      = solver->n_dofs();
+      row.time_step = clock.last_step();
+      row.velocity_error
+        = l2_error(solver->velocity_dof_handler(), solver->velocity(), u_exact);
+      row.pressure_error
+        = l2_error(solver->pressure_dof_handler(), solver->pressure(), p_exact);
+      scene.study.add(row);
+      scene.study.velocity_table.error_from_exact(
+        solver->velocity_dof_handler(),
+        solver->velocity(),
+        u_exact);
+      scene.study.pressure_table.error_from_exact(
+        solver->pressure_dof_handler(),
+        solver->pressure(),
+        p_exact);
+    }
+
+
+
+    template <int dim>
+    Scene<dim>::Scene(const MPI_Comm mpi_communicator)
+      : mpi_communicator(mpi_communicator)
+      , pcout(std::cout,
+              Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
+      , verbose_out(std::cout,
+                    Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
+      , initial_velocity("/initial conditions/velocity", dim)
+      , initial_pressure("/initial conditions/pressure", 1)
+      , body_force("/body force", dim)
+      , exact_velocity("/exact solution/velocity", dim)
+      , exact_pressure("/exact solution/pressure", 1)
+    {
+      set_zero_default(initial_velocity, dim);
+      set_zero_default(body_force, dim);
+      set_zero_default(exact_velocity, dim);
+    }
+
+
+
+    template <int dim>
+    void
+    Scene<dim>::setup()
+    {
+      units.set_reference_viscosity(material.reference_viscosity());
+      material.initialize(units);
+      boundary_conditions.initialize(units, mesh.height(units));
+      // Checks across sections, before any work.
+      if (adhesion_parameters.enabled())
+        {
+          AssertThrow(units.physical(),
+                      ExcMessage("adhesion/ligand wall = "
+                                 + adhesion_parameters.ligand_wall
+                                 + " needs units/system = physical (the bond "
+                                   "kinetics have rates in 1/s)."));
+          AssertThrow(!cell_population.empty(),
+                      ExcMessage("adhesion/ligand wall = "
+                                 + adhesion_parameters.ligand_wall
+                                 + " needs cells (cells/shape is none)."));
+        }
+      verbose_out.set_condition(
+        !control.quiet()
+        && Utilities::MPI::this_mpi_process(mpi_communicator) == 0);
+    }
+
+
+
+    template <int dim>
+    bool
+    Scene<dim>::run()
+    {
+      if (units.physical())
+        verbose_out << "Physical units: R = " << units.length_scale
+                    << " um, 1/k = " << units.time_scale * 1e3
+                    << " ms, kR = " << units.velocity_scale
+                    << " um/s, mu0 k = " << units.stress_scale << " Pa, Re = "
+                    << units.reynolds_number(material.constant_density()
+                                             * units.density_scale)
+                    << std::endl;
+
+      for (unsigned int cycle = 0; cycle < study.n_cycles; ++cycle)
+        Run(*this, cycle).run();
+
+      bool passed = true;
+      if (study.errors_wanted())
+        {
+          std::ostringstream table;
+          passed = study.report(table);
+          pcout << table.str();
+          if (!control.quiet())
+            {
+              verbose_out << "\ndeal.II convergence tables (solver units):\n";
+              if (Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
+                {
+                  study.velocity_table.output_table(std::cout);
+                  study.pressure_table.output_table(std::cout);
+                }
+            }
+        }
+      return passed;
+    }
+
+    template class Scene<2>;
+  } // namespace scene
+} // namespace cellfront
