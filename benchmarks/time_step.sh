@@ -14,6 +14,9 @@
 # smallest times.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
+# SCENE: another scene file (e.g. an older version's prm/detachment.prm, which
+# an older binary can read).
+scene="${SCENE:-$here/prm/detachment.prm}"
 out="${1:-results/time_step}"; shift
 mkdir -p "$out"
 binaries=()
@@ -27,7 +30,7 @@ for entry in "${binaries[@]}"; do
   for c in "${cases[@]}"; do
     name="$label-$c"; prm="$out/$name.prm"
     {
-      echo "include $here/prm/detachment.prm"
+      echo "include $scene"
       echo "subsection simulation control"
       case "$c" in
         auto) echo "  set time step = auto" ;;
@@ -40,8 +43,8 @@ for entry in "${binaries[@]}"; do
       echo "end"
     } > "$prm"
     /usr/bin/time -f "%U %e" -o "$out/$name.time" "$binary" "$prm" > "$out/$name.log" 2>&1 || true
-    steps=$(grep -o "Cycle 0: [0-9]* steps" "$out/$name.log" | awk '{print $3}')
-    tc=$(grep -o "t_c = [0-9.e+-]* \[1/k\] = [0-9.e+-]* ms" "$out/$name.log" | awk '{print $6}')
+    steps=$(grep -o "Cycle 0: [0-9]* steps" "$out/$name.log" | awk '{print $3}' || true)
+    tc=$(grep -o "t_c = [0-9.e+-]* \[1/k\] = [0-9.e+-]* ms" "$out/$name.log" | awk '{print $6}' || true)
     read -r user wall < "$out/$name.time" || true
     printf "%-14s %-10s %6s %8s %8s %8s\n" "$label" "$c" "${steps:-?}" "${tc:-none}" "$user" "$wall"
   done
