@@ -49,6 +49,8 @@ cellfront_input_test(too_many_steps
   "cellfront: error: simulation control/time step .* steps; the allowed range is at most 1e9")
 cellfront_input_test(zero_duration
   "cellfront: error: simulation control/end time .* must be finite and greater than start time")
+cellfront_input_test(auto_without_cells
+  "cellfront: error: simulation control/time step = auto needs cells")
 cellfront_input_test(adhesion_dimensionless
   "cellfront: error: adhesion/ligand wall = bottom needs units/system = physical")
 

@@ -761,6 +761,19 @@ namespace cellfront
                                  + adhesion_parameters.ligand_wall
                                  + " needs cells (cells/shape is none)."));
         }
+      // 'auto' takes its step from the membranes' stiffness and the CFL
+      // number; without cells a flow at rest would allow any step.
+      AssertThrow(!control.automatic_time_step() || !cell_population.empty()
+                    || control.maximum_time_step > 0,
+                  ExcMessage("simulation control/time step = auto needs cells "
+                             "(their membranes limit the step) or a "
+                             "simulation control/maximum time step > 0; or "
+                             "give the time step as a number."));
+      AssertThrow(!control.automatic_time_step() || study.n_cycles == 1
+                    || study.refine != "time",
+                  ExcMessage("convergence study/refine = time halves a "
+                             "constant step: simulation control/time step "
+                             "must be a number, not auto."));
       verbose_out.set_condition(
         !control.quiet()
         && Utilities::MPI::this_mpi_process(mpi_communicator) == 0);
