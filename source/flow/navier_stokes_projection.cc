@@ -20,907 +20,1113 @@
 #include <deal.II/numerics/error_estimator.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <cmath>
+#include <string>
+
 #include <Epetra_MultiVector.h>
 #include <Epetra_RowMatrix.h>
 #include <Teuchos_ParameterList.hpp>
 
-#include <cmath>
-#include <string>
-
-namespace cellfront {
-namespace flow {
-using namespace dealii;
-
-template <int dim>
-NavierStokesProjection<dim>::NavierStokesProjection(
-    parallel::distributed::Triangulation<dim> &triangulation,
-    const FlowParameters &parameters,
-    const BoundaryConditions<dim> &boundary_conditions,
-    const MaterialModel<dim> &material, Function<dim> *body_force,
-    TimerOutput &timer)
-    : mpi_communicator(triangulation.get_communicator()),
-      triangulation(triangulation), parameters(parameters),
-      boundary_conditions(boundary_conditions), material(material),
-      body_force(body_force), timer(timer),
-      fe_velocity(FE_Q<dim>(parameters.velocity_degree), dim),
-      fe_pressure(parameters.velocity_degree - 1), velocity_dofs(triangulation),
-      pressure_dofs(triangulation) {
-  mesh_change_connection =
-      triangulation.signals.any_change.connect([this]() { ++mesh_version; });
-}
-
-template <int dim> NavierStokesProjection<dim>::~NavierStokesProjection() {
-  velocity_dofs.clear();
-  pressure_dofs.clear();
-}
-
-template <int dim> void NavierStokesProjection<dim>::setup_dofs() {
-  TimerOutput::Scope scope(timer, "setup");
-  ++mesh_version;
-
-  velocity_dofs.distribute_dofs(fe_velocity);
-  pressure_dofs.distribute_dofs(fe_pressure);
-  velocity_owned = velocity_dofs.locally_owned_dofs();
-  pressure_owned = pressure_dofs.locally_owned_dofs();
-  DoFTools::extract_locally_relevant_dofs(velocity_dofs, velocity_relevant);
-  DoFTools::extract_locally_relevant_dofs(pressure_dofs, pressure_relevant);
-
-  velocity_constraints.clear();
-  velocity_constraints.reinit(velocity_relevant);
-  DoFTools::make_hanging_node_constraints(velocity_dofs, velocity_constraints);
-  boundary_conditions.make_velocity_constraints(velocity_dofs, current_time,
-                                                velocity_constraints);
-  velocity_constraints.close();
-
-  pressure_constraints.clear();
-  pressure_constraints.reinit(pressure_relevant);
-  DoFTools::make_hanging_node_constraints(pressure_dofs, pressure_constraints);
-  if (boundary_conditions.periodic_in_x())
-    DoFTools::make_periodicity_constraints(pressure_dofs, 0, 1, 0,
-                                           pressure_constraints);
-  pressure_constraints.close();
-
-  increment_constraints.clear();
-  increment_constraints.reinit(pressure_relevant);
-  DoFTools::make_hanging_node_constraints(pressure_dofs, increment_constraints);
-  boundary_conditions.make_pressure_constraints(pressure_dofs,
-                                                increment_constraints);
-  if (boundary_conditions.pressure_has_null_space()) {
-    // Pin one unconstrained dof. With a right-hand side orthogonal to
-    // the constants (see assemble_divergence_terms) this gives the
-    // singular system's solution up to a constant, but CG then works
-    // on a definite matrix and does not stagnate.
-    types::global_dof_index pinned = numbers::invalid_dof_index;
-    if (Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
-      for (const auto i : pressure_owned)
-        if (!increment_constraints.is_constrained(i)) {
-          pinned = i;
-          break;
-        }
-    pinned = Utilities::MPI::broadcast(mpi_communicator, pinned, 0);
-    if (pressure_relevant.is_element(pinned))
-      increment_constraints.add_line(pinned);
-  }
-  increment_constraints.close();
-
+namespace cellfront
+{
+  namespace flow
   {
-    TrilinosWrappers::SparsityPattern sp(velocity_owned, velocity_owned,
-                                         velocity_relevant, mpi_communicator);
-    DoFTools::make_sparsity_pattern(
-        velocity_dofs, sp, velocity_constraints, false,
-        Utilities::MPI::this_mpi_process(mpi_communicator));
-    sp.compress();
-    momentum_matrix.reinit(sp);
-  }
+    using namespace dealii;
 
-  momentum_rhs.reinit(velocity_owned, mpi_communicator);
-  velocity_n.reinit(velocity_owned, velocity_relevant, mpi_communicator);
-  velocity_nm1.reinit(velocity_n);
-  pressure_n.reinit(pressure_owned, pressure_relevant, mpi_communicator);
-  increment_n.reinit(pressure_n);
-  increment_nm1.reinit(pressure_n);
-
-  h_min = GridTools::minimal_cell_diameter(triangulation) / std::sqrt(1. * dim);
-  momentum_matrix_valid = false;
-  compute_momentum_null_space();
-
-  setup_pressure_operators();
-}
-
-template <int dim>
-void NavierStokesProjection<dim>::setup_pressure_operators() {
-  const bool rotational = parameters.rotational;
-  {
-    TrilinosWrappers::SparsityPattern sp(pressure_owned, pressure_owned,
-                                         pressure_relevant, mpi_communicator);
-    DoFTools::make_sparsity_pattern(
-        pressure_dofs, sp, increment_constraints, false,
-        Utilities::MPI::this_mpi_process(mpi_communicator));
-    sp.compress();
-    pressure_laplace_matrix.reinit(sp);
-  }
-  if (rotational) {
-    TrilinosWrappers::SparsityPattern sp(pressure_owned, pressure_owned,
-                                         pressure_relevant, mpi_communicator);
-    DoFTools::make_sparsity_pattern(
-        pressure_dofs, sp, pressure_constraints, false,
-        Utilities::MPI::this_mpi_process(mpi_communicator));
-    sp.compress();
-    pressure_mass_matrix.reinit(sp);
-  }
-
-  const QGauss<dim> quadrature(fe_pressure.degree + 1);
-  FEValues<dim> fe_values(fe_pressure, quadrature,
-                          update_values | update_gradients | update_JxW_values);
-  const unsigned int n = fe_pressure.n_dofs_per_cell();
-  FullMatrix<double> laplace(n, n), mass(n, n);
-  std::vector<types::global_dof_index> indices(n);
-
-  for (const auto &cell : pressure_dofs.active_cell_iterators())
-    if (cell->is_locally_owned()) {
-      fe_values.reinit(cell);
-      laplace = 0;
-      mass = 0;
-      for (unsigned int q = 0; q < quadrature.size(); ++q)
-        for (unsigned int i = 0; i < n; ++i)
-          for (unsigned int j = 0; j < n; ++j) {
-            laplace(i, j) += fe_values.shape_grad(i, q) *
-                             fe_values.shape_grad(j, q) * fe_values.JxW(q);
-            mass(i, j) += fe_values.shape_value(i, q) *
-                          fe_values.shape_value(j, q) * fe_values.JxW(q);
-          }
-      cell->get_dof_indices(indices);
-      increment_constraints.distribute_local_to_global(laplace, indices,
-                                                       pressure_laplace_matrix);
-      if (rotational)
-        pressure_constraints.distribute_local_to_global(mass, indices,
-                                                        pressure_mass_matrix);
+    template <int dim>
+    NavierStokesProjection<dim>::NavierStokesProjection(
+      parallel::distributed::Triangulation<dim> &triangulation,
+      const FlowParameters                      &parameters,
+      const BoundaryConditions<dim>             &boundary_conditions,
+      const MaterialModel<dim>                  &material,
+      Function<dim>                             *body_force,
+      TimerOutput                               &timer)
+      : mpi_communicator(triangulation.get_communicator())
+      , triangulation(triangulation)
+      , parameters(parameters)
+      , boundary_conditions(boundary_conditions)
+      , material(material)
+      , body_force(body_force)
+      , timer(timer)
+      , fe_velocity(FE_Q<dim>(parameters.velocity_degree), dim)
+      , fe_pressure(parameters.velocity_degree - 1)
+      , velocity_dofs(triangulation)
+      , pressure_dofs(triangulation)
+    {
+      mesh_change_connection
+        = triangulation.signals.any_change.connect([this]() {
+            ++mesh_version;
+          });
     }
-  pressure_laplace_matrix.compress(VectorOperation::add);
 
-  TrilinosWrappers::PreconditionAMG::AdditionalData amg;
-  amg.elliptic = true;
-  amg.higher_order_elements = fe_pressure.degree > 1;
-  amg.smoother_sweeps = 2;
-  amg.aggregation_threshold = 0.02;
-  pressure_preconditioner.initialize(pressure_laplace_matrix, amg);
+    template <int dim>
+    NavierStokesProjection<dim>::~NavierStokesProjection()
+    {
+      velocity_dofs.clear();
+      pressure_dofs.clear();
+    }
 
-  if (rotational) {
-    pressure_mass_matrix.compress(VectorOperation::add);
-    mass_preconditioner.initialize(pressure_mass_matrix, amg);
-  }
-}
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::setup_dofs()
+    {
+      TimerOutput::Scope scope(timer, "setup");
+      ++mesh_version;
 
-template <int dim>
-void NavierStokesProjection<dim>::set_initial_conditions(
-    Function<dim> &velocity, Function<dim> &pressure, const double time) {
-  current_time = time;
-  n_steps = 0;
-  previous_dt = 0.;
-  increment_n_scale = 0.;
-  increment_nm1_scale = 0.;
-  velocity.set_time(time);
-  pressure.set_time(time);
+      velocity_dofs.distribute_dofs(fe_velocity);
+      pressure_dofs.distribute_dofs(fe_pressure);
+      velocity_owned = velocity_dofs.locally_owned_dofs();
+      pressure_owned = pressure_dofs.locally_owned_dofs();
+      DoFTools::extract_locally_relevant_dofs(velocity_dofs, velocity_relevant);
+      DoFTools::extract_locally_relevant_dofs(pressure_dofs, pressure_relevant);
 
-  velocity_constraints.clear();
-  velocity_constraints.reinit(velocity_relevant);
-  DoFTools::make_hanging_node_constraints(velocity_dofs, velocity_constraints);
-  boundary_conditions.make_velocity_constraints(velocity_dofs, time,
-                                                velocity_constraints);
-  velocity_constraints.close();
+      velocity_constraints.clear();
+      velocity_constraints.reinit(velocity_relevant);
+      DoFTools::make_hanging_node_constraints(velocity_dofs,
+                                              velocity_constraints);
+      boundary_conditions.make_velocity_constraints(velocity_dofs,
+                                                    current_time,
+                                                    velocity_constraints);
+      velocity_constraints.close();
 
-  VectorType u(velocity_owned, mpi_communicator);
-  VectorTools::interpolate(velocity_dofs, velocity, u);
-  velocity_constraints.distribute(u);
-  velocity_n = u;
-  velocity_nm1 = u;
+      pressure_constraints.clear();
+      pressure_constraints.reinit(pressure_relevant);
+      DoFTools::make_hanging_node_constraints(pressure_dofs,
+                                              pressure_constraints);
+      if (boundary_conditions.periodic_in_x())
+        DoFTools::make_periodicity_constraints(pressure_dofs,
+                                               0,
+                                               1,
+                                               0,
+                                               pressure_constraints);
+      pressure_constraints.close();
 
-  VectorType p(pressure_owned, mpi_communicator);
-  VectorTools::interpolate(pressure_dofs, pressure, p);
-  pressure_constraints.distribute(p);
-  pressure_n = p;
-  increment_n = 0.;
-  increment_nm1 = 0.;
-}
-
-template <int dim>
-void NavierStokesProjection<dim>::assemble_momentum(const bool assemble_matrix,
-                                                    const StepCoefficients &c,
-                                                    const double dt,
-                                                    const double time) {
-  const double alpha0 = c.alpha0;
-  TimerOutput::Scope scope(timer, "assemble momentum");
-
-  const auto convection = parameters.convection;
-  const bool semi_implicit =
-      convection == FlowParameters::Convection::semi_implicit;
-  const bool explicit_convection =
-      convection == FlowParameters::Convection::explicit_extrapolated;
-  const bool first_step = c.first_step;
-
-  std::vector<types::boundary_id> do_nothing_sides;
-  for (unsigned int s = 0; s < 4; ++s)
-    if (boundary_conditions.type(s) ==
-        BoundaryConditions<dim>::Type::do_nothing)
-      do_nothing_sides.push_back(s);
-  momentum_symmetric = !semi_implicit && do_nothing_sides.empty();
-
-  if (assemble_matrix)
-    momentum_matrix = 0.;
-  momentum_rhs = 0.;
-
-  const QGauss<dim> quadrature(fe_velocity.degree + 1);
-  const QGauss<dim - 1> face_quadrature(fe_velocity.degree + 1);
-  FEValues<dim> fe_values(fe_velocity, quadrature,
-                          update_values | update_gradients |
-                              update_quadrature_points | update_JxW_values);
-  FEValues<dim> fe_values_p(fe_pressure, quadrature, update_values);
-  FEFaceValues<dim> fe_face_values(
-      fe_velocity, face_quadrature,
-      update_values | update_gradients | update_quadrature_points |
-          update_normal_vectors | update_JxW_values);
-  const FEValuesExtractors::Vector velocities(0);
-
-  const unsigned int n = fe_velocity.n_dofs_per_cell();
-  const unsigned int n_q = quadrature.size();
-  FullMatrix<double> cell_matrix(n, n);
-  Vector<double> cell_rhs(n);
-  std::vector<types::global_dof_index> indices(n);
-
-  // The velocity element is primitive: shape function k is the scalar
-  // psi_k in component c_k. Working with psi_k and its gradient avoids
-  // dim x dim tensor algebra in the O(n^2) loops.
-  std::vector<unsigned int> component(n);
-  for (unsigned int k = 0; k < n; ++k)
-    component[k] = fe_velocity.system_to_component_index(k).first;
-  std::vector<double> psi(n);
-  std::vector<Tensor<1, dim>> grad_psi(n);
-
-  std::vector<Tensor<1, dim>> u_n(n_q), u_nm1(n_q);
-  std::vector<Tensor<2, dim>> grad_u_n(n_q), grad_u_nm1(n_q);
-  std::vector<double> p_n(n_q), phi_n(n_q), phi_nm1(n_q);
-  std::vector<double> rho(n_q), mu(n_q), rho_f, mu_f;
-  std::vector<Vector<double>> force(n_q, Vector<double>(dim));
-
-  double local_min_density = std::numeric_limits<double>::max();
-
-  for (const auto &cell : velocity_dofs.active_cell_iterators())
-    if (cell->is_locally_owned()) {
-      fe_values.reinit(cell);
-      const auto pcell = pressure_cell(cell);
-      fe_values_p.reinit(pcell);
-      cell->get_dof_indices(indices);
-
-      bool inhomogeneous = false;
-      for (const auto i : indices)
-        if (velocity_constraints.is_inhomogeneously_constrained(i)) {
-          inhomogeneous = true;
-          break;
+      increment_constraints.clear();
+      increment_constraints.reinit(pressure_relevant);
+      DoFTools::make_hanging_node_constraints(pressure_dofs,
+                                              increment_constraints);
+      boundary_conditions.make_pressure_constraints(pressure_dofs,
+                                                    increment_constraints);
+      if (boundary_conditions.pressure_has_null_space())
+        {
+          // Pin one unconstrained dof. With a right-hand side orthogonal to
+          // the constants (see assemble_divergence_terms) this gives the
+          // singular system's solution up to a constant, but CG then works
+          // on a definite matrix and does not stagnate.
+          types::global_dof_index pinned = numbers::invalid_dof_index;
+          if (Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
+            for (const auto i : pressure_owned)
+              if (!increment_constraints.is_constrained(i))
+                {
+                  pinned = i;
+                  break;
+                }
+          pinned = Utilities::MPI::broadcast(mpi_communicator, pinned, 0);
+          if (pressure_relevant.is_element(pinned))
+            increment_constraints.add_line(pinned);
         }
-      const bool local_matrix = assemble_matrix || inhomogeneous;
+      increment_constraints.close();
 
-      material.value_list(cell, fe_values.get_quadrature_points(), time, rho,
-                          mu);
-      for (const double r : rho)
-        local_min_density = std::min(local_min_density, r);
-
-      fe_values[velocities].get_function_values(velocity_n, u_n);
-      fe_values[velocities].get_function_values(velocity_nm1, u_nm1);
-      if (semi_implicit || explicit_convection) {
-        fe_values[velocities].get_function_gradients(velocity_n, grad_u_n);
-        fe_values[velocities].get_function_gradients(velocity_nm1, grad_u_nm1);
-      }
-      fe_values_p.get_function_values(pressure_n, p_n);
-      fe_values_p.get_function_values(increment_n, phi_n);
-      fe_values_p.get_function_values(increment_nm1, phi_nm1);
-      if (body_force)
-        body_force->vector_value_list(fe_values.get_quadrature_points(), force);
-
-      cell_matrix = 0;
-      cell_rhs = 0;
-      for (unsigned int q = 0; q < n_q; ++q) {
-        const double JxW = fe_values.JxW(q);
-        for (unsigned int k = 0; k < n; ++k) {
-          psi[k] = fe_values.shape_value(k, q);
-          grad_psi[k] = fe_values.shape_grad(k, q);
-        }
-
-        // Extrapolated velocity u* (u^n on the first step).
-        const Tensor<1, dim> u_star =
-            first_step
-                ? u_n[q]
-                : c.extrapolation_n * u_n[q] + c.extrapolation_nm1 * u_nm1[q];
-        Tensor<2, dim> grad_u_star;
-        if (semi_implicit || explicit_convection)
-          grad_u_star = first_step ? grad_u_n[q]
-                                   : c.extrapolation_n * grad_u_n[q] +
-                                         c.extrapolation_nm1 * grad_u_nm1[q];
-        const double div_u_star = trace(grad_u_star);
-
-        const double p_sharp = first_step ? p_n[q]
-                                          : p_n[q] + c.predictor_n * phi_n[q] +
-                                                c.predictor_nm1 * phi_nm1[q];
-
-        Tensor<1, dim> rhs_value =
-            -rho[q] / dt * (c.alpha1 * u_n[q] + c.alpha2 * u_nm1[q]);
-        if (body_force)
-          for (unsigned int d = 0; d < dim; ++d)
-            rhs_value[d] += force[q](d);
-        if (explicit_convection)
-          rhs_value -=
-              rho[q] * (grad_u_star * u_star + 0.5 * div_u_star * u_star);
-
-        const double mass_coefficient = rho[q] * alpha0 / dt;
-        const double reaction =
-            mass_coefficient + (semi_implicit ? 0.5 * rho[q] * div_u_star : 0.);
-        for (unsigned int i = 0; i < n; ++i) {
-          const unsigned int ci = component[i];
-          cell_rhs(i) +=
-              (rhs_value[ci] * psi[i] + p_sharp * grad_psi[i][ci]) * JxW;
-          if (local_matrix)
-            for (unsigned int j = 0; j < n; ++j) {
-              const unsigned int cj = component[j];
-              // 2 mu eps(phi_j) : eps(phi_i)
-              double a = mu[q] * grad_psi[i][cj] * grad_psi[j][ci];
-              if (ci == cj) {
-                a += mu[q] * (grad_psi[i] * grad_psi[j]) +
-                     reaction * psi[i] * psi[j];
-                if (semi_implicit)
-                  a += rho[q] * psi[i] * (u_star * grad_psi[j]);
-              }
-              cell_matrix(i, j) += a * JxW;
-            }
-        }
+      {
+        TrilinosWrappers::SparsityPattern sp(velocity_owned,
+                                             velocity_owned,
+                                             velocity_relevant,
+                                             mpi_communicator);
+        DoFTools::make_sparsity_pattern(velocity_dofs,
+                                        sp,
+                                        velocity_constraints,
+                                        false,
+                                        Utilities::MPI::this_mpi_process(
+                                          mpi_communicator));
+        sp.compress();
+        momentum_matrix.reinit(sp);
       }
 
-      // Do-nothing sides: the symmetric-gradient form's natural
-      // condition is the full traction; subtracting mu (grad u)^T n
-      // leaves (mu grad u - p I) n = 0.
-      if (local_matrix && !do_nothing_sides.empty() && cell->at_boundary())
-        for (const auto f : cell->face_indices())
-          if (cell->face(f)->at_boundary() &&
-              std::find(do_nothing_sides.begin(), do_nothing_sides.end(),
-                        cell->face(f)->boundary_id()) !=
-                  do_nothing_sides.end()) {
-            fe_face_values.reinit(cell, f);
-            material.value_list(cell, fe_face_values.get_quadrature_points(),
-                                time, rho_f, mu_f);
-            for (unsigned int q = 0; q < face_quadrature.size(); ++q) {
-              const Tensor<1, dim> normal = fe_face_values.normal_vector(q);
-              // (grad phi_j)^T n . phi_i = psi_i d_{c_i} psi_j
-              // n_{c_j}
-              for (unsigned int i = 0; i < n; ++i) {
-                const unsigned int ci = component[i];
-                const double psi_i = fe_face_values.shape_value(i, q);
+      momentum_rhs.reinit(velocity_owned, mpi_communicator);
+      velocity_n.reinit(velocity_owned, velocity_relevant, mpi_communicator);
+      velocity_nm1.reinit(velocity_n);
+      pressure_n.reinit(pressure_owned, pressure_relevant, mpi_communicator);
+      increment_n.reinit(pressure_n);
+      increment_nm1.reinit(pressure_n);
+
+      h_min
+        = GridTools::minimal_cell_diameter(triangulation) / std::sqrt(1. * dim);
+      momentum_matrix_valid = false;
+      compute_momentum_null_space();
+
+      setup_pressure_operators();
+    }
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::setup_pressure_operators()
+    {
+      const bool rotational = parameters.rotational;
+      {
+        TrilinosWrappers::SparsityPattern sp(pressure_owned,
+                                             pressure_owned,
+                                             pressure_relevant,
+                                             mpi_communicator);
+        DoFTools::make_sparsity_pattern(pressure_dofs,
+                                        sp,
+                                        increment_constraints,
+                                        false,
+                                        Utilities::MPI::this_mpi_process(
+                                          mpi_communicator));
+        sp.compress();
+        pressure_laplace_matrix.reinit(sp);
+      }
+      if (rotational)
+        {
+          TrilinosWrappers::SparsityPattern sp(pressure_owned,
+                                               pressure_owned,
+                                               pressure_relevant,
+                                               mpi_communicator);
+          DoFTools::make_sparsity_pattern(pressure_dofs,
+                                          sp,
+                                          pressure_constraints,
+                                          false,
+                                          Utilities::MPI::this_mpi_process(
+                                            mpi_communicator));
+          sp.compress();
+          pressure_mass_matrix.reinit(sp);
+        }
+
+      const QGauss<dim>                    quadrature(fe_pressure.degree + 1);
+      FEValues<dim>                        fe_values(fe_pressure,
+                              quadrature,
+                              update_values | update_gradients
+                                | update_JxW_values);
+      const unsigned int                   n = fe_pressure.n_dofs_per_cell();
+      FullMatrix<double>                   laplace(n, n), mass(n, n);
+      std::vector<types::global_dof_index> indices(n);
+
+      for (const auto &cell : pressure_dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            laplace = 0;
+            mass    = 0;
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              for (unsigned int i = 0; i < n; ++i)
                 for (unsigned int j = 0; j < n; ++j)
-                  cell_matrix(i, j) -=
-                      mu_f[q] * psi_i * fe_face_values.shape_grad(j, q)[ci] *
-                      normal[component[j]] * fe_face_values.JxW(q);
-              }
-            }
+                  {
+                    laplace(i, j) += fe_values.shape_grad(i, q)
+                                     * fe_values.shape_grad(j, q)
+                                     * fe_values.JxW(q);
+                    mass(i, j) += fe_values.shape_value(i, q)
+                                  * fe_values.shape_value(j, q)
+                                  * fe_values.JxW(q);
+                  }
+            cell->get_dof_indices(indices);
+            increment_constraints.distribute_local_to_global(
+              laplace,
+              indices,
+              pressure_laplace_matrix);
+            if (rotational)
+              pressure_constraints.distribute_local_to_global(
+                mass,
+                indices,
+                pressure_mass_matrix);
           }
+      pressure_laplace_matrix.compress(VectorOperation::add);
+
+      TrilinosWrappers::PreconditionAMG::AdditionalData amg;
+      amg.elliptic              = true;
+      amg.higher_order_elements = fe_pressure.degree > 1;
+      amg.smoother_sweeps       = 2;
+      amg.aggregation_threshold = 0.02;
+      pressure_preconditioner.initialize(pressure_laplace_matrix, amg);
+
+      if (rotational)
+        {
+          pressure_mass_matrix.compress(VectorOperation::add);
+          mass_preconditioner.initialize(pressure_mass_matrix, amg);
+        }
+    }
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::set_initial_conditions(Function<dim> &velocity,
+                                                        Function<dim> &pressure,
+                                                        const double   time)
+    {
+      current_time        = time;
+      n_steps             = 0;
+      previous_dt         = 0.;
+      increment_n_scale   = 0.;
+      increment_nm1_scale = 0.;
+      velocity.set_time(time);
+      pressure.set_time(time);
+
+      velocity_constraints.clear();
+      velocity_constraints.reinit(velocity_relevant);
+      DoFTools::make_hanging_node_constraints(velocity_dofs,
+                                              velocity_constraints);
+      boundary_conditions.make_velocity_constraints(velocity_dofs,
+                                                    time,
+                                                    velocity_constraints);
+      velocity_constraints.close();
+
+      VectorType u(velocity_owned, mpi_communicator);
+      VectorTools::interpolate(velocity_dofs, velocity, u);
+      velocity_constraints.distribute(u);
+      velocity_n   = u;
+      velocity_nm1 = u;
+
+      VectorType p(pressure_owned, mpi_communicator);
+      VectorTools::interpolate(pressure_dofs, pressure, p);
+      pressure_constraints.distribute(p);
+      pressure_n    = p;
+      increment_n   = 0.;
+      increment_nm1 = 0.;
+    }
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::assemble_momentum(const bool assemble_matrix,
+                                                   const StepCoefficients &c,
+                                                   const double            dt,
+                                                   const double            time)
+    {
+      const double       alpha0 = c.alpha0;
+      TimerOutput::Scope scope(timer, "assemble momentum");
+
+      const auto convection = parameters.convection;
+      const bool semi_implicit
+        = convection == FlowParameters::Convection::semi_implicit;
+      const bool explicit_convection
+        = convection == FlowParameters::Convection::explicit_extrapolated;
+      const bool first_step = c.first_step;
+
+      std::vector<types::boundary_id> do_nothing_sides;
+      for (unsigned int s = 0; s < 4; ++s)
+        if (boundary_conditions.type(s)
+            == BoundaryConditions<dim>::Type::do_nothing)
+          do_nothing_sides.push_back(s);
+      momentum_symmetric = !semi_implicit && do_nothing_sides.empty();
 
       if (assemble_matrix)
-        velocity_constraints.distribute_local_to_global(
-            cell_matrix, cell_rhs, indices, momentum_matrix, momentum_rhs);
-      else if (inhomogeneous)
-        velocity_constraints.distribute_local_to_global(
-            cell_rhs, indices, momentum_rhs, cell_matrix);
-      else
-        velocity_constraints.distribute_local_to_global(cell_rhs, indices,
-                                                        momentum_rhs);
+        momentum_matrix = 0.;
+      momentum_rhs = 0.;
+
+      const QGauss<dim>     quadrature(fe_velocity.degree + 1);
+      const QGauss<dim - 1> face_quadrature(fe_velocity.degree + 1);
+      FEValues<dim>         fe_values(fe_velocity,
+                              quadrature,
+                              update_values | update_gradients
+                                | update_quadrature_points | update_JxW_values);
+      FEValues<dim>         fe_values_p(fe_pressure, quadrature, update_values);
+      FEFaceValues<dim>     fe_face_values(fe_velocity,
+                                       face_quadrature,
+                                       update_values | update_gradients
+                                         | update_quadrature_points
+                                         | update_normal_vectors
+                                         | update_JxW_values);
+      const FEValuesExtractors::Vector velocities(0);
+
+      const unsigned int                   n   = fe_velocity.n_dofs_per_cell();
+      const unsigned int                   n_q = quadrature.size();
+      FullMatrix<double>                   cell_matrix(n, n);
+      Vector<double>                       cell_rhs(n);
+      std::vector<types::global_dof_index> indices(n);
+
+      // The velocity element is primitive: shape function k is the scalar
+      // psi_k in component c_k. Working with psi_k and its gradient avoids
+      // dim x dim tensor algebra in the O(n^2) loops.
+      std::vector<unsigned int> component(n);
+      for (unsigned int k = 0; k < n; ++k)
+        component[k] = fe_velocity.system_to_component_index(k).first;
+      std::vector<double>         psi(n);
+      std::vector<Tensor<1, dim>> grad_psi(n);
+
+      std::vector<Tensor<1, dim>> u_n(n_q), u_nm1(n_q);
+      std::vector<Tensor<2, dim>> grad_u_n(n_q), grad_u_nm1(n_q);
+      std::vector<double>         p_n(n_q), phi_n(n_q), phi_nm1(n_q);
+      std::vector<double>         rho(n_q), mu(n_q), rho_f, mu_f;
+      std::vector<Vector<double>> force(n_q, Vector<double>(dim));
+
+      double local_min_density = std::numeric_limits<double>::max();
+
+      for (const auto &cell : velocity_dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            const auto pcell = pressure_cell(cell);
+            fe_values_p.reinit(pcell);
+            cell->get_dof_indices(indices);
+
+            bool inhomogeneous = false;
+            for (const auto i : indices)
+              if (velocity_constraints.is_inhomogeneously_constrained(i))
+                {
+                  inhomogeneous = true;
+                  break;
+                }
+            const bool local_matrix = assemble_matrix || inhomogeneous;
+
+            material.value_list(cell,
+                                fe_values.get_quadrature_points(),
+                                time,
+                                rho,
+                                mu);
+            for (const double r : rho)
+              local_min_density = std::min(local_min_density, r);
+
+            fe_values[velocities].get_function_values(velocity_n, u_n);
+            fe_values[velocities].get_function_values(velocity_nm1, u_nm1);
+            if (semi_implicit || explicit_convection)
+              {
+                fe_values[velocities].get_function_gradients(velocity_n,
+                                                             grad_u_n);
+                fe_values[velocities].get_function_gradients(velocity_nm1,
+                                                             grad_u_nm1);
+              }
+            fe_values_p.get_function_values(pressure_n, p_n);
+            fe_values_p.get_function_values(increment_n, phi_n);
+            fe_values_p.get_function_values(increment_nm1, phi_nm1);
+            if (body_force)
+              body_force->vector_value_list(fe_values.get_quadrature_points(),
+                                            force);
+
+            cell_matrix = 0;
+            cell_rhs    = 0;
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                const double JxW = fe_values.JxW(q);
+                for (unsigned int k = 0; k < n; ++k)
+                  {
+                    psi[k]      = fe_values.shape_value(k, q);
+                    grad_psi[k] = fe_values.shape_grad(k, q);
+                  }
+
+                // Extrapolated velocity u* (u^n on the first step).
+                const Tensor<1, dim> u_star
+                  = first_step ? u_n[q] :
+                                 c.extrapolation_n * u_n[q]
+                                   + c.extrapolation_nm1 * u_nm1[q];
+                Tensor<2, dim> grad_u_star;
+                if (semi_implicit || explicit_convection)
+                  grad_u_star = first_step ?
+                                  grad_u_n[q] :
+                                  c.extrapolation_n * grad_u_n[q]
+                                    + c.extrapolation_nm1 * grad_u_nm1[q];
+                const double div_u_star = trace(grad_u_star);
+
+                const double p_sharp = first_step ?
+                                         p_n[q] :
+                                         p_n[q] + c.predictor_n * phi_n[q]
+                                           + c.predictor_nm1 * phi_nm1[q];
+
+                Tensor<1, dim> rhs_value
+                  = -rho[q] / dt * (c.alpha1 * u_n[q] + c.alpha2 * u_nm1[q]);
+                if (body_force)
+                  for (unsigned int d = 0; d < dim; ++d)
+                    rhs_value[d] += force[q](d);
+                if (explicit_convection)
+                  rhs_value
+                    -= rho[q]
+                       * (grad_u_star * u_star + 0.5 * div_u_star * u_star);
+
+                const double mass_coefficient = rho[q] * alpha0 / dt;
+                const double reaction
+                  = mass_coefficient
+                    + (semi_implicit ? 0.5 * rho[q] * div_u_star : 0.);
+                for (unsigned int i = 0; i < n; ++i)
+                  {
+                    const unsigned int ci = component[i];
+                    cell_rhs(i)
+                      += (rhs_value[ci] * psi[i] + p_sharp * grad_psi[i][ci])
+                         * JxW;
+                    if (local_matrix)
+                      for (unsigned int j = 0; j < n; ++j)
+                        {
+                          const unsigned int cj = component[j];
+                          // 2 mu eps(phi_j) : eps(phi_i)
+                          double a = mu[q] * grad_psi[i][cj] * grad_psi[j][ci];
+                          if (ci == cj)
+                            {
+                              a += mu[q] * (grad_psi[i] * grad_psi[j])
+                                   + reaction * psi[i] * psi[j];
+                              if (semi_implicit)
+                                a += rho[q] * psi[i] * (u_star * grad_psi[j]);
+                            }
+                          cell_matrix(i, j) += a * JxW;
+                        }
+                  }
+              }
+
+            // Do-nothing sides: the symmetric-gradient form's natural
+            // condition is the full traction; subtracting mu (grad u)^T n
+            // leaves (mu grad u - p I) n = 0.
+            if (local_matrix && !do_nothing_sides.empty()
+                && cell->at_boundary())
+              for (const auto f : cell->face_indices())
+                if (cell->face(f)->at_boundary()
+                    && std::find(do_nothing_sides.begin(),
+                                 do_nothing_sides.end(),
+                                 cell->face(f)->boundary_id())
+                         != do_nothing_sides.end())
+                  {
+                    fe_face_values.reinit(cell, f);
+                    material.value_list(cell,
+                                        fe_face_values.get_quadrature_points(),
+                                        time,
+                                        rho_f,
+                                        mu_f);
+                    for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                      {
+                        const Tensor<1, dim> normal
+                          = fe_face_values.normal_vector(q);
+                        // (grad phi_j)^T n . phi_i = psi_i d_{c_i} psi_j
+                        // n_{c_j}
+                        for (unsigned int i = 0; i < n; ++i)
+                          {
+                            const unsigned int ci = component[i];
+                            const double       psi_i
+                              = fe_face_values.shape_value(i, q);
+                            for (unsigned int j = 0; j < n; ++j)
+                              cell_matrix(i, j)
+                                -= mu_f[q] * psi_i
+                                   * fe_face_values.shape_grad(j, q)[ci]
+                                   * normal[component[j]]
+                                   * fe_face_values.JxW(q);
+                          }
+                      }
+                  }
+
+            if (assemble_matrix)
+              velocity_constraints.distribute_local_to_global(cell_matrix,
+                                                              cell_rhs,
+                                                              indices,
+                                                              momentum_matrix,
+                                                              momentum_rhs);
+            else if (inhomogeneous)
+              velocity_constraints.distribute_local_to_global(cell_rhs,
+                                                              indices,
+                                                              momentum_rhs,
+                                                              cell_matrix);
+            else
+              velocity_constraints.distribute_local_to_global(cell_rhs,
+                                                              indices,
+                                                              momentum_rhs);
+          }
+
+      if (extra_forces)
+        {
+          TimerOutput::Scope force_scope(timer, "spread front forces");
+          extra_forces(velocity_constraints, momentum_rhs);
+        }
+      if (assemble_matrix)
+        momentum_matrix.compress(VectorOperation::add);
+      momentum_rhs.compress(VectorOperation::add);
+      chi = Utilities::MPI::min(local_min_density, mpi_communicator);
+
+      const bool new_operator
+        = !momentum_matrix_valid
+          || std::abs(momentum_mass_coefficient - alpha0 / dt)
+               > 1e-12 * alpha0 / dt;
+      if (assemble_matrix)
+        ++n_assemblies_since_amg;
+      if (assemble_matrix
+          && (new_operator
+              || n_assemblies_since_amg
+                   >= parameters.preconditioner_rebuild_interval))
+        build_momentum_preconditioner();
+      if (assemble_matrix)
+        {
+          momentum_matrix_valid     = true;
+          momentum_mass_coefficient = alpha0 / dt;
+          ++n_momentum_assemblies;
+        }
     }
 
-  if (extra_forces) {
-    TimerOutput::Scope force_scope(timer, "spread front forces");
-    extra_forces(velocity_constraints, momentum_rhs);
-  }
-  if (assemble_matrix)
-    momentum_matrix.compress(VectorOperation::add);
-  momentum_rhs.compress(VectorOperation::add);
-  chi = Utilities::MPI::min(local_min_density, mpi_communicator);
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::compute_momentum_null_space()
+    {
+      const unsigned int n_rotations = dim == 2 ? 1 : 3;
+      n_null_space_modes             = dim + n_rotations;
+      const unsigned int n_local     = velocity_owned.n_elements();
+      momentum_null_space.assign(n_null_space_modes * n_local, 0.);
 
-  const bool new_operator =
-      !momentum_matrix_valid ||
-      std::abs(momentum_mass_coefficient - alpha0 / dt) > 1e-12 * alpha0 / dt;
-  if (assemble_matrix)
-    ++n_assemblies_since_amg;
-  if (assemble_matrix &&
-      (new_operator ||
-       n_assemblies_since_amg >= parameters.preconditioner_rebuild_interval))
-    build_momentum_preconditioner();
-  if (assemble_matrix) {
-    momentum_matrix_valid = true;
-    momentum_mass_coefficient = alpha0 / dt;
-    ++n_momentum_assemblies;
-  }
-}
+      const Quadrature<dim> support(fe_velocity.get_unit_support_points());
+      FEValues<dim> fe_values(fe_velocity, support, update_quadrature_points);
+      const unsigned int                   n = fe_velocity.n_dofs_per_cell();
+      std::vector<types::global_dof_index> indices(n);
+      for (const auto &cell : velocity_dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            cell->get_dof_indices(indices);
+            for (unsigned int k = 0; k < n; ++k)
+              if (velocity_owned.is_element(indices[k]))
+                {
+                  const unsigned int row
+                    = velocity_owned.index_within_set(indices[k]);
+                  const unsigned int c
+                    = fe_velocity.system_to_component_index(k).first;
+                  const Point<dim> &x = fe_values.quadrature_point(k);
+                  momentum_null_space[c * n_local + row] = 1.;
+                  if (n_rotations == 1)
+                    // (-y, x)
+                    momentum_null_space[dim * n_local + row]
+                      = (c == 0 ? -x[1] : x[0]);
+                  else if (n_rotations == 3)
+                    for (unsigned int r = 0; r < 3; ++r)
+                      {
+                        // Rotation about axis r: e_r x x.
+                        const unsigned int a = (r + 1) % 3, b = (r + 2) % 3;
+                        momentum_null_space[(dim + r) * n_local + row]
+                          = (c == a ? -x[b] :
+                             c == b ? x[a] :
+                                      0.);
+                      }
+                }
+          }
+    }
 
-template <int dim>
-void NavierStokesProjection<dim>::compute_momentum_null_space() {
-  const unsigned int n_rotations = dim == 2 ? 1 : 3;
-  n_null_space_modes = dim + n_rotations;
-  const unsigned int n_local = velocity_owned.n_elements();
-  momentum_null_space.assign(n_null_space_modes * n_local, 0.);
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::build_momentum_preconditioner()
+    {
+      n_assemblies_since_amg = 0;
+      TimerOutput::Scope amg_scope(timer, "build momentum AMG");
+      // Release the old hierarchy before its matrix is overwritten, and
+      // build the new one on a copy that stays as it is while the momentum
+      // matrix is reassembled.
+      momentum_preconditioner.clear();
+      momentum_preconditioner_matrix.copy_from(momentum_matrix);
+      const TrilinosWrappers::SparseMatrix &matrix
+        = momentum_preconditioner_matrix;
 
-  const Quadrature<dim> support(fe_velocity.get_unit_support_points());
-  FEValues<dim> fe_values(fe_velocity, support, update_quadrature_points);
-  const unsigned int n = fe_velocity.n_dofs_per_cell();
-  std::vector<types::global_dof_index> indices(n);
-  for (const auto &cell : velocity_dofs.active_cell_iterators())
-    if (cell->is_locally_owned()) {
-      fe_values.reinit(cell);
-      cell->get_dof_indices(indices);
-      for (unsigned int k = 0; k < n; ++k)
-        if (velocity_owned.is_element(indices[k])) {
-          const unsigned int row = velocity_owned.index_within_set(indices[k]);
-          const unsigned int c = fe_velocity.system_to_component_index(k).first;
-          const Point<dim> &x = fe_values.quadrature_point(k);
-          momentum_null_space[c * n_local + row] = 1.;
-          if (n_rotations == 1)
-            // (-y, x)
-            momentum_null_space[dim * n_local + row] = (c == 0 ? -x[1] : x[0]);
-          else if (n_rotations == 3)
-            for (unsigned int r = 0; r < 3; ++r) {
-              // Rotation about axis r: e_r x x.
-              const unsigned int a = (r + 1) % 3, b = (r + 2) % 3;
-              momentum_null_space[(dim + r) * n_local + row] = (c == a   ? -x[b]
-                                                                : c == b ? x[a]
-                                                                         : 0.);
+      TrilinosWrappers::PreconditionAMG::AdditionalData amg;
+      amg.elliptic              = true;
+      amg.higher_order_elements = true;
+      amg.smoother_sweeps       = 2;
+      amg.aggregation_threshold = 0.02;
+
+      Teuchos::ParameterList              list;
+      std::unique_ptr<Epetra_MultiVector> deal_ii_modes;
+      amg.set_parameters(list, deal_ii_modes, matrix);
+      // The near-null space: translations and rigid rotations.
+      list.set("null space: type", "pre-computed");
+      list.set("null space: dimension", static_cast<int>(n_null_space_modes));
+      list.set("null space: vectors", momentum_null_space.data());
+      // The list is built by deal.II; validating it costs about 2% of a run.
+      list.set("ML validate parameter list", false);
+      momentum_preconditioner.initialize(matrix, list);
+      ++n_preconditioner_builds;
+    }
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::solve_momentum(VectorType &solution)
+    {
+      // A preconditioner reused from an earlier matrix can fail where the
+      // matrix changes fast (an impulsive start, a moving viscous cell):
+      // give it a fraction of the iterations, and if that is not enough,
+      // rebuild it and solve again from the same initial guess.
+      if (n_assemblies_since_amg == 0) // built for this very matrix
+        {
+          solve_momentum_once(solution,
+                              parameters.linear_solver_max_iterations);
+        }
+      else
+        {
+          const VectorType guess = solution;
+          try
+            {
+              solve_momentum_once(
+                solution,
+                std::max(50u, parameters.linear_solver_max_iterations / 10));
+            }
+          catch (const SolverControl::NoConvergence &)
+            {
+              build_momentum_preconditioner();
+              ++n_preconditioner_retries;
+              solution = guess;
+              solve_momentum_once(solution,
+                                  parameters.linear_solver_max_iterations);
             }
         }
     }
-}
 
-template <int dim>
-void NavierStokesProjection<dim>::build_momentum_preconditioner() {
-  n_assemblies_since_amg = 0;
-  TimerOutput::Scope amg_scope(timer, "build momentum AMG");
-  // Release the old hierarchy before its matrix is overwritten, and
-  // build the new one on a copy that stays as it is while the momentum
-  // matrix is reassembled.
-  momentum_preconditioner.clear();
-  momentum_preconditioner_matrix.copy_from(momentum_matrix);
-  const TrilinosWrappers::SparseMatrix &matrix = momentum_preconditioner_matrix;
-
-  TrilinosWrappers::PreconditionAMG::AdditionalData amg;
-  amg.elliptic = true;
-  amg.higher_order_elements = true;
-  amg.smoother_sweeps = 2;
-  amg.aggregation_threshold = 0.02;
-
-  Teuchos::ParameterList list;
-  std::unique_ptr<Epetra_MultiVector> deal_ii_modes;
-  amg.set_parameters(list, deal_ii_modes, matrix);
-  // The near-null space: translations and rigid rotations.
-  list.set("null space: type", "pre-computed");
-  list.set("null space: dimension", static_cast<int>(n_null_space_modes));
-  list.set("null space: vectors", momentum_null_space.data());
-  // The list is built by deal.II; validating it costs about 2% of a run.
-  list.set("ML validate parameter list", false);
-  momentum_preconditioner.initialize(matrix, list);
-  ++n_preconditioner_builds;
-}
-
-template <int dim>
-void NavierStokesProjection<dim>::solve_momentum(VectorType &solution) {
-  // A preconditioner reused from an earlier matrix can fail where the
-  // matrix changes fast (an impulsive start, a moving viscous cell):
-  // give it a fraction of the iterations, and if that is not enough,
-  // rebuild it and solve again from the same initial guess.
-  if (n_assemblies_since_amg == 0) // built for this very matrix
-  {
-    solve_momentum_once(solution, parameters.linear_solver_max_iterations);
-  } else {
-    const VectorType guess = solution;
-    try {
-      solve_momentum_once(
-          solution,
-          std::max(50u, parameters.linear_solver_max_iterations / 10));
-    } catch (const SolverControl::NoConvergence &) {
-      build_momentum_preconditioner();
-      ++n_preconditioner_retries;
-      solution = guess;
-      solve_momentum_once(solution, parameters.linear_solver_max_iterations);
-    }
-  }
-}
-
-template <int dim>
-void NavierStokesProjection<dim>::solve_momentum_once(
-    VectorType &solution, const unsigned int max_iterations) {
-  TimerOutput::Scope scope(timer, "solve momentum");
-  SolverControl control(
-      max_iterations,
-      parameters.linear_solver_tolerance * momentum_rhs.l2_norm() + 1e-300);
-  if (momentum_symmetric) {
-    SolverCG<VectorType> solver(control);
-    solver.solve(momentum_matrix, solution, momentum_rhs,
-                 momentum_preconditioner);
-  } else {
-    SolverGMRES<VectorType> solver(
-        control, typename SolverGMRES<VectorType>::AdditionalData(50));
-    solver.solve(momentum_matrix, solution, momentum_rhs,
-                 momentum_preconditioner);
-  }
-  last_velocity_iterations = control.last_step();
-  velocity_constraints.distribute(solution);
-}
-
-template <int dim>
-void NavierStokesProjection<dim>::remove_mean(
-    VectorType &v_owned, const VectorType &v_ghosted) const {
-  const double mean = VectorTools::compute_mean_value(
-      pressure_dofs, QGauss<dim>(fe_pressure.degree + 1), v_ghosted, 0);
-  v_owned.add(-mean);
-}
-
-template <int dim>
-void NavierStokesProjection<dim>::assemble_divergence_terms(
-    const VectorType &u_ghosted, const double factor, const double time,
-    VectorType &increment_rhs, VectorType *rotational_rhs) {
-  TimerOutput::Scope scope(timer, "assemble pressure");
-  increment_rhs.reinit(pressure_owned, mpi_communicator);
-  if (rotational_rhs)
-    rotational_rhs->reinit(pressure_owned, mpi_communicator);
-
-  const QGauss<dim> quadrature(fe_velocity.degree + 1);
-  FEValues<dim> fe_values(fe_velocity, quadrature,
-                          update_gradients | update_quadrature_points |
-                              update_JxW_values);
-  FEValues<dim> fe_values_p(fe_pressure, quadrature, update_values);
-  const FEValuesExtractors::Vector velocities(0);
-  const unsigned int n = fe_pressure.n_dofs_per_cell();
-  Vector<double> cell_increment(n), cell_rotational(n);
-  std::vector<types::global_dof_index> indices(n);
-  std::vector<double> div_u(quadrature.size()), rho, mu;
-
-  for (const auto &cell : velocity_dofs.active_cell_iterators())
-    if (cell->is_locally_owned()) {
-      fe_values.reinit(cell);
-      const auto pcell = pressure_cell(cell);
-      fe_values_p.reinit(pcell);
-      fe_values[velocities].get_function_divergences(u_ghosted, div_u);
-      if (rotational_rhs)
-        material.value_list(cell, fe_values.get_quadrature_points(), time, rho,
-                            mu);
-      cell_increment = 0;
-      cell_rotational = 0;
-      for (unsigned int q = 0; q < quadrature.size(); ++q)
-        for (unsigned int i = 0; i < n; ++i) {
-          const double v =
-              div_u[q] * fe_values_p.shape_value(i, q) * fe_values.JxW(q);
-          cell_increment(i) += factor * v;
-          if (rotational_rhs)
-            cell_rotational(i) += mu[q] * v;
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::solve_momentum_once(
+      VectorType        &solution,
+      const unsigned int max_iterations)
+    {
+      TimerOutput::Scope scope(timer, "solve momentum");
+      SolverControl      control(max_iterations,
+                            parameters.linear_solver_tolerance
+                                * momentum_rhs.l2_norm()
+                              + 1e-300);
+      if (momentum_symmetric)
+        {
+          SolverCG<VectorType> solver(control);
+          solver.solve(momentum_matrix,
+                       solution,
+                       momentum_rhs,
+                       momentum_preconditioner);
         }
-      pcell->get_dof_indices(indices);
-      increment_constraints.distribute_local_to_global(cell_increment, indices,
-                                                       increment_rhs);
+      else
+        {
+          SolverGMRES<VectorType> solver(
+            control,
+            typename SolverGMRES<VectorType>::AdditionalData(50));
+          solver.solve(momentum_matrix,
+                       solution,
+                       momentum_rhs,
+                       momentum_preconditioner);
+        }
+      last_velocity_iterations = control.last_step();
+      velocity_constraints.distribute(solution);
+    }
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::remove_mean(VectorType       &v_owned,
+                                             const VectorType &v_ghosted) const
+    {
+      const double mean
+        = VectorTools::compute_mean_value(pressure_dofs,
+                                          QGauss<dim>(fe_pressure.degree + 1),
+                                          v_ghosted,
+                                          0);
+      v_owned.add(-mean);
+    }
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::assemble_divergence_terms(
+      const VectorType &u_ghosted,
+      const double      factor,
+      const double      time,
+      VectorType       &increment_rhs,
+      VectorType       *rotational_rhs)
+    {
+      TimerOutput::Scope scope(timer, "assemble pressure");
+      increment_rhs.reinit(pressure_owned, mpi_communicator);
       if (rotational_rhs)
-        pressure_constraints.distribute_local_to_global(
-            cell_rotational, indices, *rotational_rhs);
-    }
-  increment_rhs.compress(VectorOperation::add);
-  if (rotational_rhs)
-    rotational_rhs->compress(VectorOperation::add);
+        rotational_rhs->reinit(pressure_owned, mpi_communicator);
 
-  // Without an open side the Neumann problem is singular: make the
-  // right-hand side orthogonal to the constants on the free dofs.
-  if (boundary_conditions.pressure_has_null_space()) {
-    double sum = 0.;
-    unsigned int count = 0;
-    for (const auto i : pressure_owned)
-      if (!increment_constraints.is_constrained(i)) {
-        sum += increment_rhs(i);
-        ++count;
+      const QGauss<dim> quadrature(fe_velocity.degree + 1);
+      FEValues<dim>     fe_values(fe_velocity,
+                              quadrature,
+                              update_gradients | update_quadrature_points
+                                | update_JxW_values);
+      FEValues<dim>     fe_values_p(fe_pressure, quadrature, update_values);
+      const FEValuesExtractors::Vector velocities(0);
+      const unsigned int               n = fe_pressure.n_dofs_per_cell();
+      Vector<double>                   cell_increment(n), cell_rotational(n);
+      std::vector<types::global_dof_index> indices(n);
+      std::vector<double>                  div_u(quadrature.size()), rho, mu;
+
+      for (const auto &cell : velocity_dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            const auto pcell = pressure_cell(cell);
+            fe_values_p.reinit(pcell);
+            fe_values[velocities].get_function_divergences(u_ghosted, div_u);
+            if (rotational_rhs)
+              material.value_list(cell,
+                                  fe_values.get_quadrature_points(),
+                                  time,
+                                  rho,
+                                  mu);
+            cell_increment  = 0;
+            cell_rotational = 0;
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              for (unsigned int i = 0; i < n; ++i)
+                {
+                  const double v = div_u[q] * fe_values_p.shape_value(i, q)
+                                   * fe_values.JxW(q);
+                  cell_increment(i) += factor * v;
+                  if (rotational_rhs)
+                    cell_rotational(i) += mu[q] * v;
+                }
+            pcell->get_dof_indices(indices);
+            increment_constraints.distribute_local_to_global(cell_increment,
+                                                             indices,
+                                                             increment_rhs);
+            if (rotational_rhs)
+              pressure_constraints.distribute_local_to_global(cell_rotational,
+                                                              indices,
+                                                              *rotational_rhs);
+          }
+      increment_rhs.compress(VectorOperation::add);
+      if (rotational_rhs)
+        rotational_rhs->compress(VectorOperation::add);
+
+      // Without an open side the Neumann problem is singular: make the
+      // right-hand side orthogonal to the constants on the free dofs.
+      if (boundary_conditions.pressure_has_null_space())
+        {
+          double       sum   = 0.;
+          unsigned int count = 0;
+          for (const auto i : pressure_owned)
+            if (!increment_constraints.is_constrained(i))
+              {
+                sum += increment_rhs(i);
+                ++count;
+              }
+          sum   = Utilities::MPI::sum(sum, mpi_communicator);
+          count = Utilities::MPI::sum(count, mpi_communicator);
+          for (const auto i : pressure_owned)
+            if (!increment_constraints.is_constrained(i))
+              increment_rhs(i) -= sum / count;
+          increment_rhs.compress(VectorOperation::insert);
+        }
+    }
+
+    template <int dim>
+    unsigned int
+    NavierStokesProjection<dim>::solve_cg(
+      const TrilinosWrappers::SparseMatrix    &matrix,
+      const TrilinosWrappers::PreconditionAMG &preconditioner,
+      const VectorType                        &rhs,
+      VectorType                              &solution) const
+    {
+      solution.reinit(rhs);
+      SolverControl        control(parameters.linear_solver_max_iterations,
+                            parameters.linear_solver_tolerance * rhs.l2_norm()
+                              + 1e-300);
+      SolverCG<VectorType> solver(control);
+      solver.solve(matrix, solution, rhs, preconditioner);
+      return control.last_step();
+    }
+
+    template <int dim>
+    typename NavierStokesProjection<dim>::StepCoefficients
+    NavierStokesProjection<dim>::step_coefficients(const double dt) const
+    {
+      StepCoefficients c;
+      c.first_step = (n_steps == 0);
+      if (c.first_step)
+        {
+          // BDF1, u* = u^n, p# = p^n.
+          c.alpha0            = 1.;
+          c.alpha1            = -1.;
+          c.alpha2            = 0.;
+          c.extrapolation_n   = 1.;
+          c.extrapolation_nm1 = 0.;
+          c.predictor_n       = 0.;
+          c.predictor_nm1     = 0.;
+          return c;
+        }
+      Assert(previous_dt > 0, ExcInternalError());
+
+      // Variable-step BDF2 on t^{n-1}, t^n, t^{n+1} with omega = dt_{n+1} /
+      // dt_n (dt = dt_{n+1} the new step, dt_n = previous_dt):
+      //   du/dt(t^{n+1}) = (alpha0 u^{n+1} + alpha1 u^n + alpha2 u^{n-1}) / dt
+      //                    + O(dt^2),
+      //   alpha0 = (1 + 2 omega) / (1 + omega), alpha1 = -(1 + omega),
+      //   alpha2 = omega^2 / (1 + omega),
+      // and the linear extrapolation to t^{n+1},
+      //   u* = (1 + omega) u^n - omega u^{n-1} = u(t^{n+1}) + O(dt^2).
+      // For omega = 1 these are exactly 3/2, -2, 1/2 and 2, -1.
+      const double omega  = dt / previous_dt;
+      c.alpha0            = (1. + 2. * omega) / (1. + omega);
+      c.alpha1            = -(1. + omega);
+      c.alpha2            = omega * omega / (1. + omega);
+      c.extrapolation_n   = 1. + omega;
+      c.extrapolation_nm1 = -omega;
+
+      // Pressure predictor. The increment phi^k of step k (length dt_k, BDF
+      // coefficient alpha0_k) projects the momentum solution u~^k, which is
+      // what the history stores, onto the divergence-free field
+      //   u^k = u~^k - s_k / chi grad phi^k,  s_k = dt_k / alpha0_k
+      // (from (grad phi, grad q) = -(alpha0_k chi / dt_k) (div u~^k, q)).
+      // The incremental scheme of Guermond, Minev and Shen (2006) applies
+      // BDF2 to the divergence-free u^k with the pressure p^n in the
+      // momentum equation; putting u~^k in its place (rho = chi) moves the
+      // gradients into the pressure:
+      //   p# = p^n - (alpha1 s_n phi^n + alpha2 s_{n-1} phi^{n-1}) / dt
+      //      = p^n + (1 + omega) s_n / dt phi^n
+      //            - omega^2 / (1 + omega) s_{n-1} / dt phi^{n-1}.
+      // That scheme is second order in the velocity for varying steps too
+      // (with step ratios below 1 + sqrt(2), where variable-step BDF2 is
+      // zero-stable), as for a constant one, and so is this one. For a
+      // constant step s_k = dt / (3/2), which gives the p# = p^n + 4/3 phi^n
+      // - 1/3 phi^{n-1} of Guermond and Salgado (2009). The first (BDF1) step's
+      // increment is given s_1 = dt_1 / (3/2) as well (not dt_1 / 1), as the
+      // constant-step scheme always did; this differs only in one step's O(dt)
+      // pressure predictor error, which the projection removes up to O(dt^2).
+      // Note that the predictor weights do not sum to 1 for omega != 1:
+      // p# is not an extrapolation of the pressure, and the weights (1 +
+      // omega, -omega) of u* would not be the right ones here.
+      c.predictor_n   = -c.alpha1 * increment_n_scale / dt;
+      c.predictor_nm1 = -c.alpha2 * increment_nm1_scale / dt;
+      return c;
+    }
+
+    template <int dim>
+    typename NavierStokesProjection<dim>::State
+    NavierStokesProjection<dim>::save_state() const
+    {
+      State state;
+      state.velocity_n          = velocity_n;
+      state.velocity_nm1        = velocity_nm1;
+      state.pressure_n          = pressure_n;
+      state.increment_n         = increment_n;
+      state.increment_nm1       = increment_nm1;
+      state.time                = current_time;
+      state.step_number         = n_steps;
+      state.previous_time_step  = previous_dt;
+      state.increment_n_scale   = increment_n_scale;
+      state.increment_nm1_scale = increment_nm1_scale;
+      state.mesh_version        = mesh_version;
+      state.n_dofs              = n_dofs();
+      return state;
+    }
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::restore_state(const State &state)
+    {
+      AssertThrow(state.mesh_version == mesh_version && state.n_dofs == n_dofs()
+                    && state.velocity_n.size() == velocity_dofs.n_dofs()
+                    && state.pressure_n.size() == pressure_dofs.n_dofs(),
+                  ExcMessage(
+                    "NavierStokesProjection::restore_state(): the state was "
+                    "saved at t = "
+                    + std::to_string(state.time) + " (step "
+                    + std::to_string(state.step_number) + ", "
+                    + std::to_string(state.n_dofs)
+                    + " dofs) on a mesh that has changed since (now "
+                    + std::to_string(n_dofs())
+                    + " dofs). A state can only be restored on the mesh and "
+                      "dofs it was saved on."));
+      velocity_n          = state.velocity_n;
+      velocity_nm1        = state.velocity_nm1;
+      pressure_n          = state.pressure_n;
+      increment_n         = state.increment_n;
+      increment_nm1       = state.increment_nm1;
+      current_time        = state.time;
+      n_steps             = state.step_number;
+      previous_dt         = state.previous_time_step;
+      increment_n_scale   = state.increment_n_scale;
+      increment_nm1_scale = state.increment_nm1_scale;
+      // Rebuild the momentum operator and its AMG at the next step, as on a
+      // fresh start: the retried step then does not depend on the discarded
+      // ones (their matrices, or when the AMG was last built).
+      momentum_matrix_valid = false;
+    }
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::advance(const double dt)
+    {
+      AssertThrow(dt > 0 && std::isfinite(dt),
+                  ExcMessage("NavierStokesProjection::advance(): the time "
+                             "step must be positive and finite, not "
+                             + std::to_string(dt) + "."));
+      const StepCoefficients c          = step_coefficients(dt);
+      const bool             first_step = c.first_step;
+      const double           alpha0     = c.alpha0;
+      const double           new_time   = current_time + dt;
+
+      {
+        TimerOutput::Scope scope(timer, "constraints");
+        velocity_constraints.clear();
+        velocity_constraints.reinit(velocity_relevant);
+        DoFTools::make_hanging_node_constraints(velocity_dofs,
+                                                velocity_constraints);
+        boundary_conditions.make_velocity_constraints(velocity_dofs,
+                                                      new_time,
+                                                      velocity_constraints);
+        velocity_constraints.close();
       }
-    sum = Utilities::MPI::sum(sum, mpi_communicator);
-    count = Utilities::MPI::sum(count, mpi_communicator);
-    for (const auto i : pressure_owned)
-      if (!increment_constraints.is_constrained(i))
-        increment_rhs(i) -= sum / count;
-    increment_rhs.compress(VectorOperation::insert);
-  }
-}
+      if (body_force)
+        body_force->set_time(new_time);
 
-template <int dim>
-unsigned int NavierStokesProjection<dim>::solve_cg(
-    const TrilinosWrappers::SparseMatrix &matrix,
-    const TrilinosWrappers::PreconditionAMG &preconditioner,
-    const VectorType &rhs, VectorType &solution) const {
-  solution.reinit(rhs);
-  SolverControl control(parameters.linear_solver_max_iterations,
-                        parameters.linear_solver_tolerance * rhs.l2_norm() +
-                            1e-300);
-  SolverCG<VectorType> solver(control);
-  solver.solve(matrix, solution, rhs, preconditioner);
-  return control.last_step();
-}
+      const bool assemble_matrix
+        = !momentum_matrix_valid || !material.constant()
+          || parameters.convection == FlowParameters::Convection::semi_implicit
+          || std::abs(momentum_mass_coefficient - alpha0 / dt)
+               > 1e-12 * alpha0 / dt;
+      assemble_momentum(assemble_matrix, c, dt, new_time);
 
-template <int dim>
-typename NavierStokesProjection<dim>::StepCoefficients
-NavierStokesProjection<dim>::step_coefficients(const double dt) const {
-  StepCoefficients c;
-  c.first_step = (n_steps == 0);
-  if (c.first_step) {
-    // BDF1, u* = u^n, p# = p^n.
-    c.alpha0 = 1.;
-    c.alpha1 = -1.;
-    c.alpha2 = 0.;
-    c.extrapolation_n = 1.;
-    c.extrapolation_nm1 = 0.;
-    c.predictor_n = 0.;
-    c.predictor_nm1 = 0.;
-    return c;
-  }
-  Assert(previous_dt > 0, ExcInternalError());
+      VectorType u_new(velocity_owned, mpi_communicator);
+      u_new = velocity_n;
+      if (!first_step)
+        {
+          VectorType u_old(velocity_owned, mpi_communicator);
+          u_old = velocity_nm1;
+          u_new.sadd(c.extrapolation_n, c.extrapolation_nm1, u_old);
+        }
+      solve_momentum(u_new);
+      AssertThrow(std::isfinite(u_new.l2_norm()),
+                  ExcMessage("The velocity became non-finite at step "
+                             + std::to_string(n_steps + 1) + " (time "
+                             + std::to_string(new_time) + ", solver units)."));
 
-  // Variable-step BDF2 on t^{n-1}, t^n, t^{n+1} with omega = dt_{n+1} /
-  // dt_n (dt = dt_{n+1} the new step, dt_n = previous_dt):
-  //   du/dt(t^{n+1}) = (alpha0 u^{n+1} + alpha1 u^n + alpha2 u^{n-1}) / dt
-  //                    + O(dt^2),
-  //   alpha0 = (1 + 2 omega) / (1 + omega), alpha1 = -(1 + omega),
-  //   alpha2 = omega^2 / (1 + omega),
-  // and the linear extrapolation to t^{n+1},
-  //   u* = (1 + omega) u^n - omega u^{n-1} = u(t^{n+1}) + O(dt^2).
-  // For omega = 1 these are exactly 3/2, -2, 1/2 and 2, -1.
-  const double omega = dt / previous_dt;
-  c.alpha0 = (1. + 2. * omega) / (1. + omega);
-  c.alpha1 = -(1. + omega);
-  c.alpha2 = omega * omega / (1. + omega);
-  c.extrapolation_n = 1. + omega;
-  c.extrapolation_nm1 = -omega;
+      VectorType u_new_ghosted(velocity_owned,
+                               velocity_relevant,
+                               mpi_communicator);
+      u_new_ghosted = u_new;
 
-  // Pressure predictor. The increment phi^k of step k (length dt_k, BDF
-  // coefficient alpha0_k) projects the momentum solution u~^k, which is
-  // what the history stores, onto the divergence-free field
-  //   u^k = u~^k - s_k / chi grad phi^k,  s_k = dt_k / alpha0_k
-  // (from (grad phi, grad q) = -(alpha0_k chi / dt_k) (div u~^k, q)).
-  // The incremental scheme of Guermond, Minev and Shen (2006) applies
-  // BDF2 to the divergence-free u^k with the pressure p^n in the
-  // momentum equation; putting u~^k in its place (rho = chi) moves the
-  // gradients into the pressure:
-  //   p# = p^n - (alpha1 s_n phi^n + alpha2 s_{n-1} phi^{n-1}) / dt
-  //      = p^n + (1 + omega) s_n / dt phi^n
-  //            - omega^2 / (1 + omega) s_{n-1} / dt phi^{n-1}.
-  // That scheme is second order in the velocity for varying steps too
-  // (with step ratios below 1 + sqrt(2), where variable-step BDF2 is
-  // zero-stable), as for a constant one, and so is this one. For a
-  // constant step s_k = dt / (3/2), which gives the p# = p^n + 4/3 phi^n
-  // - 1/3 phi^{n-1} of Guermond and Salgado (2009). The first (BDF1) step's
-  // increment is given s_1 = dt_1 / (3/2) as well (not dt_1 / 1), as the
-  // constant-step scheme always did; this differs only in one step's O(dt)
-  // pressure predictor error, which the projection removes up to O(dt^2).
-  // Note that the predictor weights do not sum to 1 for omega != 1:
-  // p# is not an extrapolation of the pressure, and the weights (1 +
-  // omega, -omega) of u* would not be the right ones here.
-  c.predictor_n = -c.alpha1 * increment_n_scale / dt;
-  c.predictor_nm1 = -c.alpha2 * increment_nm1_scale / dt;
-  return c;
-}
-
-template <int dim>
-typename NavierStokesProjection<dim>::State
-NavierStokesProjection<dim>::save_state() const {
-  State state;
-  state.velocity_n = velocity_n;
-  state.velocity_nm1 = velocity_nm1;
-  state.pressure_n = pressure_n;
-  state.increment_n = increment_n;
-  state.increment_nm1 = increment_nm1;
-  state.time = current_time;
-  state.step_number = n_steps;
-  state.previous_time_step = previous_dt;
-  state.increment_n_scale = increment_n_scale;
-  state.increment_nm1_scale = increment_nm1_scale;
-  state.mesh_version = mesh_version;
-  state.n_dofs = n_dofs();
-  return state;
-}
-
-template <int dim>
-void NavierStokesProjection<dim>::restore_state(const State &state) {
-  AssertThrow(
-      state.mesh_version == mesh_version && state.n_dofs == n_dofs() &&
-          state.velocity_n.size() == velocity_dofs.n_dofs() &&
-          state.pressure_n.size() == pressure_dofs.n_dofs(),
-      ExcMessage("NavierStokesProjection::restore_state(): the state was "
-                 "saved at t = " +
-                 std::to_string(state.time) + " (step " +
-                 std::to_string(state.step_number) + ", " +
-                 std::to_string(state.n_dofs) +
-                 " dofs) on a mesh that has changed since (now " +
-                 std::to_string(n_dofs()) +
-                 " dofs). A state can only be restored on the mesh and "
-                 "dofs it was saved on."));
-  velocity_n = state.velocity_n;
-  velocity_nm1 = state.velocity_nm1;
-  pressure_n = state.pressure_n;
-  increment_n = state.increment_n;
-  increment_nm1 = state.increment_nm1;
-  current_time = state.time;
-  n_steps = state.step_number;
-  previous_dt = state.previous_time_step;
-  increment_n_scale = state.increment_n_scale;
-  increment_nm1_scale = state.increment_nm1_scale;
-  // Rebuild the momentum operator and its AMG at the next step, as on a
-  // fresh start: the retried step then does not depend on the discarded
-  // ones (their matrices, or when the AMG was last built).
-  momentum_matrix_valid = false;
-}
-
-template <int dim> void NavierStokesProjection<dim>::advance(const double dt) {
-  AssertThrow(dt > 0 && std::isfinite(dt),
-              ExcMessage("NavierStokesProjection::advance(): the time "
-                         "step must be positive and finite, not " +
-                         std::to_string(dt) + "."));
-  const StepCoefficients c = step_coefficients(dt);
-  const bool first_step = c.first_step;
-  const double alpha0 = c.alpha0;
-  const double new_time = current_time + dt;
-
-  {
-    TimerOutput::Scope scope(timer, "constraints");
-    velocity_constraints.clear();
-    velocity_constraints.reinit(velocity_relevant);
-    DoFTools::make_hanging_node_constraints(velocity_dofs,
-                                            velocity_constraints);
-    boundary_conditions.make_velocity_constraints(velocity_dofs, new_time,
-                                                  velocity_constraints);
-    velocity_constraints.close();
-  }
-  if (body_force)
-    body_force->set_time(new_time);
-
-  const bool assemble_matrix =
-      !momentum_matrix_valid || !material.constant() ||
-      parameters.convection == FlowParameters::Convection::semi_implicit ||
-      std::abs(momentum_mass_coefficient - alpha0 / dt) > 1e-12 * alpha0 / dt;
-  assemble_momentum(assemble_matrix, c, dt, new_time);
-
-  VectorType u_new(velocity_owned, mpi_communicator);
-  u_new = velocity_n;
-  if (!first_step) {
-    VectorType u_old(velocity_owned, mpi_communicator);
-    u_old = velocity_nm1;
-    u_new.sadd(c.extrapolation_n, c.extrapolation_nm1, u_old);
-  }
-  solve_momentum(u_new);
-  AssertThrow(std::isfinite(u_new.l2_norm()),
-              ExcMessage("The velocity became non-finite at step " +
-                         std::to_string(n_steps + 1) + " (time " +
-                         std::to_string(new_time) + ", solver units)."));
-
-  VectorType u_new_ghosted(velocity_owned, velocity_relevant, mpi_communicator);
-  u_new_ghosted = u_new;
-
-  VectorType increment_rhs, rotational_rhs, phi;
-  assemble_divergence_terms(u_new_ghosted, -alpha0 * chi / dt, new_time,
-                            increment_rhs,
-                            parameters.rotational ? &rotational_rhs : nullptr);
-  {
-    TimerOutput::Scope scope(timer, "solve pressure");
-    last_pressure_iterations = solve_cg(
-        pressure_laplace_matrix, pressure_preconditioner, increment_rhs, phi);
-    increment_constraints.distribute(phi);
-    if (boundary_conditions.pressure_has_null_space()) {
-      VectorType ghosted(pressure_owned, pressure_relevant, mpi_communicator);
-      ghosted = phi;
-      remove_mean(phi, ghosted);
-    }
-  }
-
-  VectorType p_new(pressure_owned, mpi_communicator);
-  p_new = pressure_n;
-  p_new.add(1., phi);
-  if (parameters.rotational) {
-    // p -= Pi(mu div u^{n+1}), the L2 projection onto the pressure space.
-    TimerOutput::Scope scope(timer, "rotational correction");
-    VectorType correction;
-    solve_cg(pressure_mass_matrix, mass_preconditioner, rotational_rhs,
-             correction);
-    pressure_constraints.distribute(correction);
-    p_new.add(-1., correction);
-  }
-
-  // Diagnostics of the step, then rotate the history.
-  {
-    VectorType change(velocity_owned, mpi_communicator);
-    change = velocity_n;
-    change.sadd(-1., 1., u_new);
-    const double norm = u_new.l2_norm();
-    last_relative_change = norm > 0 ? change.l2_norm() / (dt * norm) : 0.;
-    last_cfl = u_new.linfty_norm() * dt / h_min;
-  }
-  velocity_nm1 = velocity_n;
-  velocity_n = u_new_ghosted;
-  increment_nm1 = increment_n;
-  increment_n = phi;
-  increment_nm1_scale = increment_n_scale;
-  // The first step's increment is scaled as a BDF2 step's: see
-  // step_coefficients().
-  increment_n_scale = dt / (first_step ? 1.5 : alpha0);
-  pressure_n = p_new;
-  current_time = new_time;
-  previous_dt = dt;
-  ++n_steps;
-}
-
-template <int dim>
-void NavierStokesProjection<dim>::estimate_error(
-    Vector<float> &indicators) const {
-  indicators.reinit(triangulation.n_active_cells());
-  KellyErrorEstimator<dim>::estimate(
-      velocity_dofs, QGauss<dim - 1>(fe_velocity.degree + 1), {}, velocity_n,
-      indicators, ComponentMask(), nullptr, numbers::invalid_unsigned_int,
-      triangulation.locally_owned_subdomain());
-}
-
-template <int dim> void NavierStokesProjection<dim>::prepare_for_mesh_change() {
-  velocity_transfer = std::make_unique<
-      parallel::distributed::SolutionTransfer<dim, VectorType>>(velocity_dofs);
-  pressure_transfer = std::make_unique<
-      parallel::distributed::SolutionTransfer<dim, VectorType>>(pressure_dofs);
-  velocity_transfer->prepare_for_coarsening_and_refinement(
-      std::vector<const VectorType *>{&velocity_n, &velocity_nm1});
-  pressure_transfer->prepare_for_coarsening_and_refinement(
-      std::vector<const VectorType *>{&pressure_n, &increment_n,
-                                      &increment_nm1});
-}
-
-template <int dim> void NavierStokesProjection<dim>::finish_mesh_change() {
-  setup_dofs();
-  VectorType u0(velocity_owned, mpi_communicator), u1(u0);
-  std::vector<VectorType *> velocities = {&u0, &u1};
-  velocity_transfer->interpolate(velocities);
-  velocity_constraints.distribute(u0);
-  velocity_constraints.distribute(u1);
-  velocity_n = u0;
-  velocity_nm1 = u1;
-
-  VectorType p0(pressure_owned, mpi_communicator), p1(p0), p2(p0);
-  std::vector<VectorType *> pressures = {&p0, &p1, &p2};
-  pressure_transfer->interpolate(pressures);
-  pressure_constraints.distribute(p0);
-  increment_constraints.distribute(p1);
-  increment_constraints.distribute(p2);
-  pressure_n = p0;
-  increment_n = p1;
-  increment_nm1 = p2;
-  velocity_transfer.reset();
-  pressure_transfer.reset();
-}
-
-template <int dim>
-void NavierStokesProjection<dim>::match_pressure_mean(
-    Function<dim> &reference) {
-  // Mean of the reference by quadrature on the current mesh.
-  const QGauss<dim> quadrature(fe_pressure.degree + 2);
-  FEValues<dim> fe_values(fe_pressure, quadrature,
-                          update_values | update_quadrature_points |
-                              update_JxW_values);
-  std::vector<double> p_h(quadrature.size());
-  double integral[3] = {0., 0., 0.};
-  for (const auto &cell : pressure_dofs.active_cell_iterators())
-    if (cell->is_locally_owned()) {
-      fe_values.reinit(cell);
-      fe_values.get_function_values(pressure_n, p_h);
-      for (unsigned int q = 0; q < quadrature.size(); ++q) {
-        integral[0] +=
-            reference.value(fe_values.quadrature_point(q)) * fe_values.JxW(q);
-        integral[1] += p_h[q] * fe_values.JxW(q);
-        integral[2] += fe_values.JxW(q);
+      VectorType increment_rhs, rotational_rhs, phi;
+      assemble_divergence_terms(u_new_ghosted,
+                                -alpha0 * chi / dt,
+                                new_time,
+                                increment_rhs,
+                                parameters.rotational ? &rotational_rhs :
+                                                        nullptr);
+      {
+        TimerOutput::Scope scope(timer, "solve pressure");
+        last_pressure_iterations = solve_cg(pressure_laplace_matrix,
+                                            pressure_preconditioner,
+                                            increment_rhs,
+                                            phi);
+        increment_constraints.distribute(phi);
+        if (boundary_conditions.pressure_has_null_space())
+          {
+            VectorType ghosted(pressure_owned,
+                               pressure_relevant,
+                               mpi_communicator);
+            ghosted = phi;
+            remove_mean(phi, ghosted);
+          }
       }
-    }
-  Utilities::MPI::sum(ArrayView<const double>(integral, 3), mpi_communicator,
-                      ArrayView<double>(integral, 3));
-  VectorType p(pressure_owned, mpi_communicator);
-  p = pressure_n;
-  p.add((integral[0] - integral[1]) / integral[2]);
-  pressure_n = p;
-}
 
-template class NavierStokesProjection<2>;
-} // namespace flow
+      VectorType p_new(pressure_owned, mpi_communicator);
+      p_new = pressure_n;
+      p_new.add(1., phi);
+      if (parameters.rotational)
+        {
+          // p -= Pi(mu div u^{n+1}), the L2 projection onto the pressure space.
+          TimerOutput::Scope scope(timer, "rotational correction");
+          VectorType         correction;
+          solve_cg(pressure_mass_matrix,
+                   mass_preconditioner,
+                   rotational_rhs,
+                   correction);
+          pressure_constraints.distribute(correction);
+          p_new.add(-1., correction);
+        }
+
+      // Diagnostics of the step, then rotate the history.
+      {
+        VectorType change(velocity_owned, mpi_communicator);
+        change = velocity_n;
+        change.sadd(-1., 1., u_new);
+        const double norm    = u_new.l2_norm();
+        last_relative_change = norm > 0 ? change.l2_norm() / (dt * norm) : 0.;
+        last_cfl             = u_new.linfty_norm() * dt / h_min;
+      }
+      velocity_nm1        = velocity_n;
+      velocity_n          = u_new_ghosted;
+      increment_nm1       = increment_n;
+      increment_n         = phi;
+      increment_nm1_scale = increment_n_scale;
+      // The first step's increment is scaled as a BDF2 step's: see
+      // step_coefficients().
+      increment_n_scale = dt / (first_step ? 1.5 : alpha0);
+      pressure_n        = p_new;
+      current_time      = new_time;
+      previous_dt       = dt;
+      ++n_steps;
+    }
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::estimate_error(Vector<float> &indicators) const
+    {
+      indicators.reinit(triangulation.n_active_cells());
+      KellyErrorEstimator<dim>::estimate(
+        velocity_dofs,
+        QGauss<dim - 1>(fe_velocity.degree + 1),
+        {},
+        velocity_n,
+        indicators,
+        ComponentMask(),
+        nullptr,
+        numbers::invalid_unsigned_int,
+        triangulation.locally_owned_subdomain());
+    }
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::prepare_for_mesh_change()
+    {
+      velocity_transfer = std::make_unique<
+        parallel::distributed::SolutionTransfer<dim, VectorType>>(
+        velocity_dofs);
+      pressure_transfer = std::make_unique<
+        parallel::distributed::SolutionTransfer<dim, VectorType>>(
+        pressure_dofs);
+      velocity_transfer->prepare_for_coarsening_and_refinement(
+        std::vector<const VectorType *>{&velocity_n, &velocity_nm1});
+      pressure_transfer->prepare_for_coarsening_and_refinement(
+        std::vector<const VectorType *>{&pressure_n,
+                                        &increment_n,
+                                        &increment_nm1});
+    }
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::finish_mesh_change()
+    {
+      setup_dofs();
+      VectorType                u0(velocity_owned, mpi_communicator), u1(u0);
+      std::vector<VectorType *> velocities = {&u0, &u1};
+      velocity_transfer->interpolate(velocities);
+      velocity_constraints.distribute(u0);
+      velocity_constraints.distribute(u1);
+      velocity_n   = u0;
+      velocity_nm1 = u1;
+
+      VectorType p0(pressure_owned, mpi_communicator), p1(p0), p2(p0);
+      std::vector<VectorType *> pressures = {&p0, &p1, &p2};
+      pressure_transfer->interpolate(pressures);
+      pressure_constraints.distribute(p0);
+      increment_constraints.distribute(p1);
+      increment_constraints.distribute(p2);
+      pressure_n    = p0;
+      increment_n   = p1;
+      increment_nm1 = p2;
+      velocity_transfer.reset();
+      pressure_transfer.reset();
+    }
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::match_pressure_mean(Function<dim> &reference)
+    {
+      // Mean of the reference by quadrature on the current mesh.
+      const QGauss<dim>   quadrature(fe_pressure.degree + 2);
+      FEValues<dim>       fe_values(fe_pressure,
+                              quadrature,
+                              update_values | update_quadrature_points
+                                | update_JxW_values);
+      std::vector<double> p_h(quadrature.size());
+      double              integral[3] = {0., 0., 0.};
+      for (const auto &cell : pressure_dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            fe_values.get_function_values(pressure_n, p_h);
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              {
+                integral[0] += reference.value(fe_values.quadrature_point(q))
+                               * fe_values.JxW(q);
+                integral[1] += p_h[q] * fe_values.JxW(q);
+                integral[2] += fe_values.JxW(q);
+              }
+          }
+      Utilities::MPI::sum(ArrayView<const double>(integral, 3),
+                          mpi_communicator,
+                          ArrayView<double>(integral, 3));
+      VectorType p(pressure_owned, mpi_communicator);
+      p = pressure_n;
+      p.add((integral[0] - integral[1]) / integral[2]);
+      pressure_n = p;
+    }
+
+    template class NavierStokesProjection<2>;
+  } // namespace flow
 } // namespace cellfront
