@@ -42,14 +42,18 @@ namespace cellfront
                     preconditioner_rebuild_interval,
                     "When the momentum matrix changes every step (variable "
                     "rho or mu, semi-implicit convection), rebuild its AMG "
-                    "only every this many steps and reuse it in between. A "
-                    "mesh change or a new dt always rebuilds it.",
+                    "at least every this many steps and reuse it in between "
+                    "(it is built on a copy of the matrix). A mesh change, a "
+                    "new dt or a solve that needs more than 1.5 times (plus "
+                    "2) the iterations of the first one with it rebuilds it "
+                    "sooner.",
                     this->prm,
                     Patterns::Integer(1));
       add_parameter("linear solver tolerance",
                     linear_solver_tolerance,
                     "Krylov solvers stop at this residual relative to the "
-                    "right-hand side.",
+                    "right-hand side (the true residual: CG, and GMRES with "
+                    "right preconditioning).",
                     this->prm,
                     Patterns::Double(1e-16, 1e-2));
       add_parameter("linear solver max iterations",

@@ -24,7 +24,6 @@
 #include <string>
 
 #include <Epetra_MultiVector.h>
-#include <Epetra_RowMatrix.h>
 #include <Teuchos_ParameterList.hpp>
 
 namespace cellfront
@@ -59,12 +58,16 @@ namespace cellfront
           });
     }
 
+
+
     template <int dim>
     NavierStokesProjection<dim>::~NavierStokesProjection()
     {
       velocity_dofs.clear();
       pressure_dofs.clear();
     }
+
+
 
     template <int dim>
     void
@@ -157,6 +160,8 @@ namespace cellfront
       setup_pressure_operators();
     }
 
+
+
     template <int dim>
     void
     NavierStokesProjection<dim>::setup_pressure_operators()
@@ -245,6 +250,8 @@ namespace cellfront
         }
     }
 
+
+
     template <int dim>
     void
     NavierStokesProjection<dim>::set_initial_conditions(Function<dim> &velocity,
@@ -281,6 +288,8 @@ namespace cellfront
       increment_n   = 0.;
       increment_nm1 = 0.;
     }
+
+
 
     template <int dim>
     void
@@ -529,7 +538,7 @@ namespace cellfront
       if (assemble_matrix)
         ++n_assemblies_since_amg;
       if (assemble_matrix
-          && (new_operator
+          && (new_operator || momentum_amg_degraded
               || n_assemblies_since_amg
                    >= parameters.preconditioner_rebuild_interval))
         build_momentum_preconditioner();
@@ -541,11 +550,20 @@ namespace cellfront
         }
     }
 
+
+
     template <int dim>
     void
     NavierStokesProjection<dim>::compute_momentum_null_space()
     {
-      const unsigned int n_rotations = dim == 2 ? 1 : 3;
+      // The viscous term 2 mu eps(u) : eps(v) vanishes for the rigid motions:
+      // dim translations and dim (dim - 1) / 2 rotations. ML's smoothed
+      // aggregation needs all of them as the near-null space of the momentum
+      // operator: with the translations alone the AMG does not see a viscous
+      // cell turn as a rigid body (12 instead of 10 iterations at level 5,
+      // 24 instead of 18 at a viscosity ratio of 100;
+      // doc/benchmarks/momentum_solver.md).
+      const unsigned int n_rotations = dim * (dim - 1) / 2;
       n_null_space_modes             = dim + n_rotations;
       const unsigned int n_local     = velocity_owned.n_elements();
       momentum_null_space.assign(n_null_space_modes * n_local, 0.);
@@ -562,43 +580,51 @@ namespace cellfront
             for (unsigned int k = 0; k < n; ++k)
               if (velocity_owned.is_element(indices[k]))
                 {
-                  const unsigned int row
-                    = velocity_owned.index_within_set(indices[k]);
+                  // Row of the dof in the matrix's (contiguous) local rows.
+                  const auto row = velocity_owned.index_within_set(indices[k]);
                   const unsigned int c
                     = fe_velocity.system_to_component_index(k).first;
                   const Point<dim> &x = fe_values.quadrature_point(k);
                   momentum_null_space[c * n_local + row] = 1.;
-                  if (n_rotations == 1)
-                    // (-y, x)
-                    momentum_null_space[dim * n_local + row]
-                      = (c == 0 ? -x[1] : x[0]);
-                  else if (n_rotations == 3)
-                    for (unsigned int r = 0; r < 3; ++r)
-                      {
-                        // Rotation about axis r: e_r x x.
-                        const unsigned int a = (r + 1) % 3, b = (r + 2) % 3;
-                        momentum_null_space[(dim + r) * n_local + row]
-                          = (c == a ? -x[b] :
-                             c == b ? x[a] :
-                                      0.);
-                      }
+                  // Rotation r in the plane of the axes (a, b): the velocity
+                  // (-x_b, x_a) in those components.
+                  unsigned int r = 0;
+                  for (unsigned int a = 0; a < dim; ++a)
+                    for (unsigned int b = a + 1; b < dim; ++b, ++r)
+                      momentum_null_space[(dim + r) * n_local + row]
+                        = (c == a ? -x[b] :
+                           c == b ? x[a] :
+                                    0.);
                 }
           }
     }
+
+
 
     template <int dim>
     void
     NavierStokesProjection<dim>::build_momentum_preconditioner()
     {
-      n_assemblies_since_amg = 0;
+      n_assemblies_since_amg  = 0;
+      iterations_with_new_amg = 0;
+      momentum_amg_degraded   = false;
       TimerOutput::Scope amg_scope(timer, "build momentum AMG");
-      // Release the old hierarchy before its matrix is overwritten, and
-      // build the new one on a copy that stays as it is while the momentum
-      // matrix is reassembled.
+
+      // ML keeps a pointer to the matrix it was built from, applies it as
+      // its finest-level operator and keeps that matrix's diagonal and
+      // largest eigenvalue for the Chebyshev smoother. Built on
+      // momentum_matrix itself, a reused AMG thus smoothed the reassembled
+      // matrix with the old diagonal: where the viscous cell had moved onto
+      // plasma dofs, the diagonal had grown by up to the viscosity ratio,
+      // the Chebyshev polynomial was evaluated outside its interval and
+      // amplified the error there, and GMRES ran out of the iterations of a
+      // reused AMG after a few steps (the default scene: 18 of 128 builds
+      // after a failed solve; 66 of 80 at a viscosity ratio of 100). A copy
+      // keeps the hierarchy consistent: it is the exact AMG of a slightly
+      // older matrix, and reusing it costs about one iteration in ten steps
+      // (doc/benchmarks/momentum_solver.md).
       momentum_preconditioner.clear();
       momentum_preconditioner_matrix.copy_from(momentum_matrix);
-      const TrilinosWrappers::SparseMatrix &matrix
-        = momentum_preconditioner_matrix;
 
       TrilinosWrappers::PreconditionAMG::AdditionalData amg;
       amg.elliptic              = true;
@@ -607,31 +633,33 @@ namespace cellfront
       amg.aggregation_threshold = 0.02;
 
       Teuchos::ParameterList              list;
-      std::unique_ptr<Epetra_MultiVector> deal_ii_modes;
-      amg.set_parameters(list, deal_ii_modes, matrix);
-      // The near-null space: translations and rigid rotations.
+      std::unique_ptr<Epetra_MultiVector> unused_modes;
+      amg.set_parameters(list, unused_modes, momentum_preconditioner_matrix);
       list.set("null space: type", "pre-computed");
       list.set("null space: dimension", static_cast<int>(n_null_space_modes));
       list.set("null space: vectors", momentum_null_space.data());
-      // The list is built by deal.II; validating it costs about 2% of a run.
+      // deal.II writes the list; checking it against ML's valid parameters
+      // on every build is pure overhead.
       list.set("ML validate parameter list", false);
-      momentum_preconditioner.initialize(matrix, list);
+      momentum_preconditioner.initialize(momentum_preconditioner_matrix, list);
       ++n_preconditioner_builds;
     }
+
+
 
     template <int dim>
     void
     NavierStokesProjection<dim>::solve_momentum(VectorType &solution)
     {
-      // A preconditioner reused from an earlier matrix can fail where the
-      // matrix changes fast (an impulsive start, a moving viscous cell):
-      // give it a fraction of the iterations, and if that is not enough,
-      // rebuild it and solve again from the same initial guess.
+      // The AMG of an older matrix (see build_momentum_preconditioner()) is
+      // reused while it stays good: a solve that needs clearly more
+      // iterations than the first one with it has the next assembly rebuild
+      // it, and at the latest after `momentum preconditioner rebuild
+      // interval` assemblies. Should a reused one still fail within a tenth
+      // of the iterations, it is rebuilt and the solve redone from the same
+      // initial guess.
       if (n_assemblies_since_amg == 0) // built for this very matrix
-        {
-          solve_momentum_once(solution,
-                              parameters.linear_solver_max_iterations);
-        }
+        solve_momentum_once(solution, parameters.linear_solver_max_iterations);
       else
         {
           const VectorType guess = solution;
@@ -650,7 +678,14 @@ namespace cellfront
                                   parameters.linear_solver_max_iterations);
             }
         }
+      if (n_assemblies_since_amg == 0)
+        iterations_with_new_amg = last_velocity_iterations;
+      else if (2 * last_velocity_iterations > 3 * iterations_with_new_amg + 4)
+        // More than 1.5 times (plus 2) the iterations of the first solve.
+        momentum_amg_degraded = true;
     }
+
+
 
     template <int dim>
     void
@@ -673,9 +708,14 @@ namespace cellfront
         }
       else
         {
+          // Right preconditioning: GMRES then measures the true residual
+          // |b - A u|, as CG does and the tolerance says. With left
+          // preconditioning it stopped at |P^{-1}(b - A u)| < tol |b|,
+          // which left true residuals of about 2.5 tol |b| and depends on
+          // the preconditioner (a stale AMG inflated it).
           SolverGMRES<VectorType> solver(
             control,
-            typename SolverGMRES<VectorType>::AdditionalData(50));
+            typename SolverGMRES<VectorType>::AdditionalData(50, true));
           solver.solve(momentum_matrix,
                        solution,
                        momentum_rhs,
@@ -684,6 +724,8 @@ namespace cellfront
       last_velocity_iterations = control.last_step();
       velocity_constraints.distribute(solution);
     }
+
+
 
     template <int dim>
     void
@@ -697,6 +739,8 @@ namespace cellfront
                                           0);
       v_owned.add(-mean);
     }
+
+
 
     template <int dim>
     void
@@ -782,6 +826,8 @@ namespace cellfront
         }
     }
 
+
+
     template <int dim>
     unsigned int
     NavierStokesProjection<dim>::solve_cg(
@@ -798,6 +844,8 @@ namespace cellfront
       solver.solve(matrix, solution, rhs, preconditioner);
       return control.last_step();
     }
+
+
 
     template <int dim>
     typename NavierStokesProjection<dim>::StepCoefficients
@@ -863,6 +911,8 @@ namespace cellfront
       return c;
     }
 
+
+
     template <int dim>
     typename NavierStokesProjection<dim>::State
     NavierStokesProjection<dim>::save_state() const
@@ -882,6 +932,8 @@ namespace cellfront
       state.n_dofs              = n_dofs();
       return state;
     }
+
+
 
     template <int dim>
     void
@@ -915,6 +967,8 @@ namespace cellfront
       // ones (their matrices, or when the AMG was last built).
       momentum_matrix_valid = false;
     }
+
+
 
     template <int dim>
     void
@@ -1032,6 +1086,8 @@ namespace cellfront
       ++n_steps;
     }
 
+
+
     template <int dim>
     void
     NavierStokesProjection<dim>::estimate_error(Vector<float> &indicators) const
@@ -1048,6 +1104,8 @@ namespace cellfront
         numbers::invalid_unsigned_int,
         triangulation.locally_owned_subdomain());
     }
+
+
 
     template <int dim>
     void
@@ -1066,6 +1124,8 @@ namespace cellfront
                                         &increment_n,
                                         &increment_nm1});
     }
+
+
 
     template <int dim>
     void
@@ -1092,6 +1152,8 @@ namespace cellfront
       velocity_transfer.reset();
       pressure_transfer.reset();
     }
+
+
 
     template <int dim>
     void

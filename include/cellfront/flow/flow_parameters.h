@@ -33,8 +33,9 @@ namespace cellfront
       /// Evaluate the 'body force' function (skipped when false).
       bool use_body_force = false;
 
-      /// Rebuild the momentum AMG only every this many matrix assemblies
-      /// (always after a mesh change or a change of dt).
+      /// Rebuild the momentum AMG at least every this many matrix
+      /// assemblies (always after a mesh change or a change of dt, and when
+      /// a solve with it needs clearly more iterations than the first).
       unsigned int preconditioner_rebuild_interval = 10;
 
       double       linear_solver_tolerance      = 1e-10;

@@ -20,6 +20,7 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include <boost/signals2/connection.hpp>
 
@@ -372,6 +373,11 @@ namespace cellfront
       unsigned int n_preconditioner_builds  = 0;
       unsigned int n_assemblies_since_amg   = 0;
       unsigned int n_preconditioner_retries = 0;
+      /// Iterations of the first momentum solve with the current AMG, and
+      /// whether a later solve with it needed clearly more (see
+      /// solve_momentum()): the next assembly then rebuilds it.
+      unsigned int iterations_with_new_amg = 0;
+      bool         momentum_amg_degraded   = false;
 
       std::unique_ptr<
         dealii::parallel::distributed::SolutionTransfer<dim, VectorType>>
