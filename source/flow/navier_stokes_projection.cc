@@ -143,6 +143,10 @@ namespace cellfront
                                           mpi_communicator));
         sp.compress();
         momentum_matrix.reinit(sp);
+        if (material.constant_background()
+            && parameters.convection
+                 != FlowParameters::Convection::semi_implicit)
+          momentum_background_matrix.reinit(sp);
       }
 
       momentum_rhs.reinit(velocity_owned, mpi_communicator);
@@ -154,7 +158,8 @@ namespace cellfront
 
       h_min
         = GridTools::minimal_cell_diameter(triangulation) / std::sqrt(1. * dim);
-      momentum_matrix_valid = false;
+      momentum_matrix_valid     = false;
+      momentum_background_valid = false;
       compute_momentum_null_space();
 
       setup_pressure_operators();
@@ -291,6 +296,178 @@ namespace cellfront
 
 
 
+    namespace
+    {
+      // The volume part of the momentum matrix on one cell, for per-point
+      // viscosity and reaction (rho alpha0 / dt) coefficients:
+      //   mu (grad psi_i . grad psi_j d_{c_i c_j} + d_{c_j} psi_i d_{c_i}
+      //   psi_j) + reaction psi_i psi_j d_{c_i c_j},
+      // that is 2 mu eps(phi_j) : eps(phi_i) + reaction phi_j . phi_i for
+      // the primitive vector element (shape function k is the scalar psi_k
+      // in component c_k). Symmetric: only j <= i is computed.
+      template <int dim>
+      void
+      add_viscous_and_mass(const FEValues<dim>             &fe_values,
+                           const std::vector<unsigned int> &component,
+                           const std::vector<double>       &viscosity,
+                           const std::vector<double>       &reaction,
+                           std::vector<double>             &psi,
+                           std::vector<Tensor<1, dim>>     &grad_psi,
+                           FullMatrix<double>              &cell_matrix)
+      {
+        const unsigned int n = component.size();
+        for (unsigned int q = 0; q < viscosity.size(); ++q)
+          {
+            const double JxW = fe_values.JxW(q);
+            const double mu  = viscosity[q] * JxW;
+            const double r   = reaction[q] * JxW;
+            for (unsigned int k = 0; k < n; ++k)
+              {
+                psi[k]      = fe_values.shape_value(k, q);
+                grad_psi[k] = fe_values.shape_grad(k, q);
+              }
+            for (unsigned int i = 0; i < n; ++i)
+              {
+                const unsigned int ci = component[i];
+                for (unsigned int j = 0; j <= i; ++j)
+                  {
+                    const unsigned int cj = component[j];
+                    double a = mu * grad_psi[i][cj] * grad_psi[j][ci];
+                    if (ci == cj)
+                      a += mu * (grad_psi[i] * grad_psi[j])
+                           + r * psi[i] * psi[j];
+                    cell_matrix(i, j) += a;
+                  }
+              }
+          }
+        for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int j = i + 1; j < n; ++j)
+            cell_matrix(i, j) = cell_matrix(j, i);
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::assemble_momentum_background(
+      const double mass_coefficient,
+      const double time)
+    {
+      TimerOutput::Scope scope(timer, "assemble momentum background");
+      momentum_background_matrix = 0.;
+
+      const QGauss<dim>         quadrature(fe_velocity.degree + 1);
+      FEValues<dim>             fe_values(fe_velocity,
+                              quadrature,
+                              update_values | update_gradients
+                                | update_JxW_values);
+      const unsigned int        n   = fe_velocity.n_dofs_per_cell();
+      const unsigned int        n_q = quadrature.size();
+      std::vector<unsigned int> component(n);
+      for (unsigned int k = 0; k < n; ++k)
+        component[k] = fe_velocity.system_to_component_index(k).first;
+      std::vector<double>         psi(n);
+      std::vector<Tensor<1, dim>> grad_psi(n);
+      const std::vector<double>   mu(n_q, material.constant_viscosity());
+      const std::vector<double>   reaction(n_q,
+                                         material.constant_density()
+                                           * mass_coefficient);
+      FullMatrix<double>          cell_matrix(n, n);
+      std::vector<types::global_dof_index> indices(n);
+
+      for (const auto &cell : velocity_dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            cell_matrix = 0;
+            add_viscous_and_mass(fe_values,
+                                 component,
+                                 mu,
+                                 reaction,
+                                 psi,
+                                 grad_psi,
+                                 cell_matrix);
+            add_do_nothing_terms(cell, time, true, cell_matrix);
+            cell->get_dof_indices(indices);
+            velocity_constraints.distribute_local_to_global(
+              cell_matrix,
+              indices,
+              momentum_background_matrix);
+          }
+      momentum_background_matrix.compress(VectorOperation::add);
+      momentum_background_valid = true;
+      momentum_background_mass  = mass_coefficient;
+      ++n_background_assemblies;
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::add_do_nothing_terms(
+      const typename DoFHandler<dim>::active_cell_iterator &cell,
+      const double                                          time,
+      const bool                                            background,
+      FullMatrix<double>                                   &cell_matrix) const
+    {
+      // Do-nothing sides: the symmetric-gradient form's natural condition is
+      // the full traction; subtracting mu (grad u)^T n leaves
+      // (mu grad u - p I) n = 0. With `background`, mu is the background
+      // viscosity; otherwise the material's.
+      if (do_nothing_sides.empty() || !cell->at_boundary())
+        return;
+      const QGauss<dim - 1> face_quadrature(fe_velocity.degree + 1);
+      std::unique_ptr<FEFaceValues<dim>> fe_face_values;
+      std::vector<double>                rho_f, mu_f;
+      const unsigned int                 n = fe_velocity.n_dofs_per_cell();
+      for (const auto f : cell->face_indices())
+        if (cell->face(f)->at_boundary()
+            && std::find(do_nothing_sides.begin(),
+                         do_nothing_sides.end(),
+                         cell->face(f)->boundary_id())
+                 != do_nothing_sides.end())
+          {
+            if (!fe_face_values)
+              fe_face_values = std::make_unique<FEFaceValues<dim>>(
+                fe_velocity,
+                face_quadrature,
+                update_values | update_gradients | update_quadrature_points
+                  | update_normal_vectors | update_JxW_values);
+            fe_face_values->reinit(cell, f);
+            if (background)
+              mu_f.assign(face_quadrature.size(),
+                          material.constant_viscosity());
+            else
+              material.value_list(cell,
+                                  fe_face_values->get_quadrature_points(),
+                                  time,
+                                  rho_f,
+                                  mu_f);
+            for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+              {
+                const Tensor<1, dim> normal = fe_face_values->normal_vector(q);
+                const double         w      = mu_f[q] * fe_face_values->JxW(q);
+                // (grad phi_j)^T n . phi_i = psi_i d_{c_i} psi_j n_{c_j}
+                for (unsigned int i = 0; i < n; ++i)
+                  {
+                    const unsigned int ci
+                      = fe_velocity.system_to_component_index(i).first;
+                    const double psi_i = fe_face_values->shape_value(i, q);
+                    if (psi_i == 0.)
+                      continue;
+                    for (unsigned int j = 0; j < n; ++j)
+                      cell_matrix(i, j)
+                        -= w * psi_i * fe_face_values->shape_grad(j, q)[ci]
+                           * normal[fe_velocity.system_to_component_index(j)
+                                      .first];
+                  }
+              }
+          }
+    }
+
+
+
     template <int dim>
     void
     NavierStokesProjection<dim>::assemble_momentum(const bool assemble_matrix,
@@ -298,8 +475,7 @@ namespace cellfront
                                                    const double            dt,
                                                    const double            time)
     {
-      const double       alpha0 = c.alpha0;
-      TimerOutput::Scope scope(timer, "assemble momentum");
+      const double alpha0 = c.alpha0;
 
       const auto convection = parameters.convection;
       const bool semi_implicit
@@ -308,54 +484,68 @@ namespace cellfront
         = convection == FlowParameters::Convection::explicit_extrapolated;
       const bool first_step = c.first_step;
 
-      std::vector<types::boundary_id> do_nothing_sides;
+      do_nothing_sides.clear();
       for (unsigned int s = 0; s < 4; ++s)
         if (boundary_conditions.type(s)
             == BoundaryConditions<dim>::Type::do_nothing)
           do_nothing_sides.push_back(s);
       momentum_symmetric = !semi_implicit && do_nothing_sides.empty();
 
+      // With a constant background and an operator independent of u, the
+      // matrix is the background matrix plus corrections on the cells whose
+      // rho or mu differ from the background: the viscous and mass terms are
+      // linear in mu and rho. Far from the cells that is most of the mesh.
+      const bool corrections_only = assemble_matrix && !semi_implicit
+                                    && material.constant_background()
+                                    && !material.constant();
+      const double mass_coefficient = alpha0 / dt;
+      if (corrections_only
+          && (!momentum_background_valid
+              || std::abs(momentum_background_mass - mass_coefficient)
+                   > 1e-12 * mass_coefficient))
+        assemble_momentum_background(mass_coefficient, time);
+
+      TimerOutput::Scope scope(timer, "assemble momentum");
       if (assemble_matrix)
-        momentum_matrix = 0.;
+        {
+          momentum_matrix = 0.;
+          if (corrections_only)
+            momentum_matrix.add(1., momentum_background_matrix);
+        }
       momentum_rhs = 0.;
 
-      const QGauss<dim>     quadrature(fe_velocity.degree + 1);
-      const QGauss<dim - 1> face_quadrature(fe_velocity.degree + 1);
-      FEValues<dim>         fe_values(fe_velocity,
+      const QGauss<dim> quadrature(fe_velocity.degree + 1);
+      FEValues<dim>     fe_values(fe_velocity,
                               quadrature,
                               update_values | update_gradients
                                 | update_quadrature_points | update_JxW_values);
-      FEValues<dim>         fe_values_p(fe_pressure, quadrature, update_values);
-      FEFaceValues<dim>     fe_face_values(fe_velocity,
-                                       face_quadrature,
-                                       update_values | update_gradients
-                                         | update_quadrature_points
-                                         | update_normal_vectors
-                                         | update_JxW_values);
+      FEValues<dim>     fe_values_p(fe_pressure, quadrature, update_values);
       const FEValuesExtractors::Vector velocities(0);
 
       const unsigned int                   n   = fe_velocity.n_dofs_per_cell();
       const unsigned int                   n_q = quadrature.size();
       FullMatrix<double>                   cell_matrix(n, n);
+      FullMatrix<double>                   correction_matrix(n, n);
       Vector<double>                       cell_rhs(n);
       std::vector<types::global_dof_index> indices(n);
 
-      // The velocity element is primitive: shape function k is the scalar
-      // psi_k in component c_k. Working with psi_k and its gradient avoids
-      // dim x dim tensor algebra in the O(n^2) loops.
       std::vector<unsigned int> component(n);
       for (unsigned int k = 0; k < n; ++k)
         component[k] = fe_velocity.system_to_component_index(k).first;
       std::vector<double>         psi(n);
       std::vector<Tensor<1, dim>> grad_psi(n);
 
-      std::vector<Tensor<1, dim>> u_n(n_q), u_nm1(n_q);
+      std::vector<Tensor<1, dim>> u_n(n_q), u_nm1(n_q), u_star(n_q);
       std::vector<Tensor<2, dim>> grad_u_n(n_q), grad_u_nm1(n_q);
       std::vector<double>         p_n(n_q), phi_n(n_q), phi_nm1(n_q);
-      std::vector<double>         rho(n_q), mu(n_q), rho_f, mu_f;
+      std::vector<double>         rho(n_q), mu(n_q), reaction(n_q);
+      std::vector<double>         delta_mu(n_q), delta_reaction(n_q);
       std::vector<Vector<double>> force(n_q, Vector<double>(dim));
+      const double                rho_background = material.constant_density();
+      const double                mu_background = material.constant_viscosity();
 
-      double local_min_density = std::numeric_limits<double>::max();
+      double       local_min_density = std::numeric_limits<double>::max();
+      unsigned int corrected_cells   = 0;
 
       for (const auto &cell : velocity_dofs.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -372,15 +562,24 @@ namespace cellfront
                   inhomogeneous = true;
                   break;
                 }
-            const bool local_matrix = assemble_matrix || inhomogeneous;
 
             material.value_list(cell,
                                 fe_values.get_quadrature_points(),
                                 time,
                                 rho,
                                 mu);
-            for (const double r : rho)
-              local_min_density = std::min(local_min_density, r);
+            bool background = true;
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                local_min_density = std::min(local_min_density, rho[q]);
+                background        = background && rho[q] == rho_background
+                             && mu[q] == mu_background;
+              }
+            const bool correct = corrections_only && !background;
+            // The full cell matrix: for a full assembly, and for the
+            // Dirichlet values' contribution to the right-hand side.
+            const bool full_matrix
+              = (assemble_matrix && !corrections_only) || inhomogeneous;
 
             fe_values[velocities].get_function_values(velocity_n, u_n);
             fe_values[velocities].get_function_values(velocity_nm1, u_nm1);
@@ -398,22 +597,15 @@ namespace cellfront
               body_force->vector_value_list(fe_values.get_quadrature_points(),
                                             force);
 
-            cell_matrix = 0;
-            cell_rhs    = 0;
+            cell_rhs = 0;
             for (unsigned int q = 0; q < n_q; ++q)
               {
                 const double JxW = fe_values.JxW(q);
-                for (unsigned int k = 0; k < n; ++k)
-                  {
-                    psi[k]      = fe_values.shape_value(k, q);
-                    grad_psi[k] = fe_values.shape_grad(k, q);
-                  }
 
                 // Extrapolated velocity u* (u^n on the first step).
-                const Tensor<1, dim> u_star
-                  = first_step ? u_n[q] :
-                                 c.extrapolation_n * u_n[q]
-                                   + c.extrapolation_nm1 * u_nm1[q];
+                u_star[q] = first_step ? u_n[q] :
+                                         c.extrapolation_n * u_n[q]
+                                           + c.extrapolation_nm1 * u_nm1[q];
                 Tensor<2, dim> grad_u_star;
                 if (semi_implicit || explicit_convection)
                   grad_u_star = first_step ?
@@ -433,93 +625,97 @@ namespace cellfront
                   for (unsigned int d = 0; d < dim; ++d)
                     rhs_value[d] += force[q](d);
                 if (explicit_convection)
-                  rhs_value
-                    -= rho[q]
-                       * (grad_u_star * u_star + 0.5 * div_u_star * u_star);
+                  rhs_value -= rho[q]
+                               * (grad_u_star * u_star[q]
+                                  + 0.5 * div_u_star * u_star[q]);
 
-                const double mass_coefficient = rho[q] * alpha0 / dt;
-                const double reaction
-                  = mass_coefficient
+                reaction[q]
+                  = rho[q] * mass_coefficient
                     + (semi_implicit ? 0.5 * rho[q] * div_u_star : 0.);
+                delta_mu[q] = mu[q] - mu_background;
+                delta_reaction[q]
+                  = (rho[q] - rho_background) * mass_coefficient;
+
                 for (unsigned int i = 0; i < n; ++i)
                   {
                     const unsigned int ci = component[i];
-                    cell_rhs(i)
-                      += (rhs_value[ci] * psi[i] + p_sharp * grad_psi[i][ci])
-                         * JxW;
-                    if (local_matrix)
-                      for (unsigned int j = 0; j < n; ++j)
-                        {
-                          const unsigned int cj = component[j];
-                          // 2 mu eps(phi_j) : eps(phi_i)
-                          double a = mu[q] * grad_psi[i][cj] * grad_psi[j][ci];
-                          if (ci == cj)
-                            {
-                              a += mu[q] * (grad_psi[i] * grad_psi[j])
-                                   + reaction * psi[i] * psi[j];
-                              if (semi_implicit)
-                                a += rho[q] * psi[i] * (u_star * grad_psi[j]);
-                            }
-                          cell_matrix(i, j) += a * JxW;
-                        }
+                    cell_rhs(i) += (rhs_value[ci] * fe_values.shape_value(i, q)
+                                    + p_sharp * fe_values.shape_grad(i, q)[ci])
+                                   * JxW;
                   }
               }
 
-            // Do-nothing sides: the symmetric-gradient form's natural
-            // condition is the full traction; subtracting mu (grad u)^T n
-            // leaves (mu grad u - p I) n = 0.
-            if (local_matrix && !do_nothing_sides.empty()
-                && cell->at_boundary())
-              for (const auto f : cell->face_indices())
-                if (cell->face(f)->at_boundary()
-                    && std::find(do_nothing_sides.begin(),
-                                 do_nothing_sides.end(),
-                                 cell->face(f)->boundary_id())
-                         != do_nothing_sides.end())
+            if (full_matrix)
+              {
+                cell_matrix = 0;
+                add_viscous_and_mass(fe_values,
+                                     component,
+                                     mu,
+                                     reaction,
+                                     psi,
+                                     grad_psi,
+                                     cell_matrix);
+                if (semi_implicit)
+                  // rho psi_i (u* . grad psi_j) d_{c_i c_j}: not symmetric.
+                  for (unsigned int q = 0; q < n_q; ++q)
+                    {
+                      const double w = rho[q] * fe_values.JxW(q);
+                      for (unsigned int i = 0; i < n; ++i)
+                        for (unsigned int j = 0; j < n; ++j)
+                          if (component[i] == component[j])
+                            cell_matrix(i, j)
+                              += w * fe_values.shape_value(i, q)
+                                 * (u_star[q] * fe_values.shape_grad(j, q));
+                    }
+                add_do_nothing_terms(cell, time, false, cell_matrix);
+              }
+            if (correct)
+              {
+                correction_matrix = 0;
+                add_viscous_and_mass(fe_values,
+                                     component,
+                                     delta_mu,
+                                     delta_reaction,
+                                     psi,
+                                     grad_psi,
+                                     correction_matrix);
+                if (!do_nothing_sides.empty() && cell->at_boundary())
                   {
-                    fe_face_values.reinit(cell, f);
-                    material.value_list(cell,
-                                        fe_face_values.get_quadrature_points(),
-                                        time,
-                                        rho_f,
-                                        mu_f);
-                    for (unsigned int q = 0; q < face_quadrature.size(); ++q)
-                      {
-                        const Tensor<1, dim> normal
-                          = fe_face_values.normal_vector(q);
-                        // (grad phi_j)^T n . phi_i = psi_i d_{c_i} psi_j
-                        // n_{c_j}
-                        for (unsigned int i = 0; i < n; ++i)
-                          {
-                            const unsigned int ci = component[i];
-                            const double       psi_i
-                              = fe_face_values.shape_value(i, q);
-                            for (unsigned int j = 0; j < n; ++j)
-                              cell_matrix(i, j)
-                                -= mu_f[q] * psi_i
-                                   * fe_face_values.shape_grad(j, q)[ci]
-                                   * normal[component[j]]
-                                   * fe_face_values.JxW(q);
-                          }
-                      }
+                    // mu - mu_background on the do-nothing faces.
+                    add_do_nothing_terms(cell, time, false, correction_matrix);
+                    FullMatrix<double> background_faces(n, n);
+                    add_do_nothing_terms(cell, time, true, background_faces);
+                    correction_matrix.add(-1., background_faces);
                   }
+                ++corrected_cells;
+              }
 
-            if (assemble_matrix)
+            if (assemble_matrix && !corrections_only)
               velocity_constraints.distribute_local_to_global(cell_matrix,
                                                               cell_rhs,
                                                               indices,
                                                               momentum_matrix,
                                                               momentum_rhs);
-            else if (inhomogeneous)
-              velocity_constraints.distribute_local_to_global(cell_rhs,
-                                                              indices,
-                                                              momentum_rhs,
-                                                              cell_matrix);
             else
-              velocity_constraints.distribute_local_to_global(cell_rhs,
-                                                              indices,
-                                                              momentum_rhs);
+              {
+                if (inhomogeneous)
+                  velocity_constraints.distribute_local_to_global(cell_rhs,
+                                                                  indices,
+                                                                  momentum_rhs,
+                                                                  cell_matrix);
+                else
+                  velocity_constraints.distribute_local_to_global(cell_rhs,
+                                                                  indices,
+                                                                  momentum_rhs);
+                if (correct)
+                  velocity_constraints.distribute_local_to_global(
+                    correction_matrix,
+                    indices,
+                    momentum_matrix);
+              }
           }
+      last_corrected_cells
+        = Utilities::MPI::sum(corrected_cells, mpi_communicator);
 
       if (extra_forces)
         {
@@ -533,8 +729,8 @@ namespace cellfront
 
       const bool new_operator
         = !momentum_matrix_valid
-          || std::abs(momentum_mass_coefficient - alpha0 / dt)
-               > 1e-12 * alpha0 / dt;
+          || std::abs(momentum_mass_coefficient - mass_coefficient)
+               > 1e-12 * mass_coefficient;
       if (assemble_matrix)
         ++n_assemblies_since_amg;
       if (assemble_matrix
@@ -545,7 +741,7 @@ namespace cellfront
       if (assemble_matrix)
         {
           momentum_matrix_valid     = true;
-          momentum_mass_coefficient = alpha0 / dt;
+          momentum_mass_coefficient = mass_coefficient;
           ++n_momentum_assemblies;
         }
     }

@@ -661,7 +661,12 @@ namespace cellfront
                         << " steps (" << clock.retries()
                         << " retried at half the step), " << solver->n_dofs()
                         << " dofs, " << solver->momentum_matrix_assemblies()
-                        << " momentum matrix assemblies, "
+                        << " momentum matrix assemblies ("
+                        << solver->background_assemblies()
+                        << " of the background, corrections on "
+                        << solver->corrected_cells() << " of "
+                        << triangulation.n_global_active_cells()
+                        << " cells at the end), "
                         << solver->preconditioner_builds() << " AMG builds ("
                         << solver->preconditioner_retries()
                         << " after a failed solve), wall time "

@@ -72,6 +72,15 @@ namespace cellfront
         return model == "constant" && !indicator;
       }
 
+      /// True when rho and mu are constants (the plasma's) outside the
+      /// cells: where the cells' indicators vanish, value_list() returns
+      /// exactly constant_density() and constant_viscosity().
+      bool
+      constant_background() const
+      {
+        return model == "constant";
+      }
+
       /// The constant (reference, plasma) viscosity [Pa s or -].
       double
       reference_viscosity() const

@@ -5,6 +5,7 @@
 #include <deal.II/base/timer.h>
 
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -226,6 +227,20 @@ namespace cellfront
         return n_momentum_assemblies;
       }
 
+      /// Cells whose momentum matrix the last assembly corrected for the
+      /// cells' fluids (0 when the matrix was assembled in full).
+      unsigned int
+      corrected_cells() const
+      {
+        return last_corrected_cells;
+      }
+      /// How many times the background momentum matrix was assembled.
+      unsigned int
+      background_assemblies() const
+      {
+        return n_background_assemblies;
+      }
+
       unsigned int
       preconditioner_builds() const
       {
@@ -270,6 +285,22 @@ namespace cellfront
 
       void
       setup_pressure_operators();
+      /// Add the do-nothing sides' face terms of a cell to its matrix, with
+      /// the background viscosity or the material's.
+      void
+      add_do_nothing_terms(
+        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+        const double                                                  time,
+        const bool                  background,
+        dealii::FullMatrix<double> &cell_matrix) const;
+      /// The sides with a do-nothing condition (set by assemble_momentum()).
+      std::vector<dealii::types::boundary_id> do_nothing_sides;
+
+      /// Assemble momentum_background_matrix for the mass coefficient
+      /// alpha0 / dt.
+      void
+      assemble_momentum_background(const double mass_coefficient,
+                                   const double time);
       void
       assemble_momentum(const bool              assemble_matrix,
                         const StepCoefficients &c,
@@ -328,6 +359,16 @@ namespace cellfront
       dealii::AffineConstraints<double> pressure_constraints;
 
       dealii::TrilinosWrappers::SparseMatrix momentum_matrix;
+      /// The momentum matrix with the background (plasma) rho and mu
+      /// everywhere, when the material has a constant background and the
+      /// operator does not depend on u: built once per mesh and dt. Each
+      /// step's matrix is then this one plus corrections on the cells where
+      /// the cells' fluids are, instead of a full reassembly.
+      dealii::TrilinosWrappers::SparseMatrix momentum_background_matrix;
+      bool                                   momentum_background_valid = false;
+      double                                 momentum_background_mass  = 0.;
+      unsigned int                           n_background_assemblies   = 0;
+      unsigned int                           last_corrected_cells      = 0;
       /// The momentum matrix the AMG was built from: ML keeps a pointer to
       /// its fine-level matrix, and its smoothers' diagonal and eigenvalue
       /// bounds belong to that matrix. A reused AMG thus stays a consistent
