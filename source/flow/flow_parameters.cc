@@ -49,6 +49,18 @@ namespace cellfront
                     "sooner.",
                     this->prm,
                     Patterns::Integer(1));
+      add_parameter("momentum AMG coarse size",
+                    momentum_coarse_size,
+                    "ML coarsens the momentum operator until a level has at "
+                    "most this many rows and solves that one directly (KLU, "
+                    "on one rank). 2000 (ML's default) gave two levels with "
+                    "a coarse LU of about 900 rows, whose factorization and "
+                    "solves cost about a fifth of a run; 100 gives more "
+                    "levels and an LU that costs nothing, for the same "
+                    "iterations at viscosity ratio 2 and about 3 more at "
+                    "100 (doc/benchmarks/momentum_solver.md).",
+                    this->prm,
+                    Patterns::Integer(1, 100000));
       add_parameter("linear solver tolerance",
                     linear_solver_tolerance,
                     "Krylov solvers stop at this residual relative to the "

@@ -837,6 +837,8 @@ namespace cellfront
       // deal.II writes the list; checking it against ML's valid parameters
       // on every build is pure overhead.
       list.set("ML validate parameter list", false);
+      list.set("coarse: max size",
+               static_cast<int>(parameters.momentum_coarse_size));
       momentum_preconditioner.initialize(momentum_preconditioner_matrix, list);
       ++n_preconditioner_builds;
     }

@@ -38,6 +38,9 @@ namespace cellfront
       /// a solve with it needs clearly more iterations than the first).
       unsigned int preconditioner_rebuild_interval = 10;
 
+      /// Rows of the momentum AMG's coarsest (directly solved) level.
+      unsigned int momentum_coarse_size = 100;
+
       double       linear_solver_tolerance      = 1e-10;
       unsigned int linear_solver_max_iterations = 1000;
 
