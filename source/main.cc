@@ -11,6 +11,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -52,8 +53,23 @@ main(int argc, char **argv)
           return 0;
         }
       // Includes are resolved from the including file's folder.
-      std::istringstream text(cellfront::read_parameter_file(argv[1]));
-      ParameterAcceptor::initialize(text);
+      std::vector<std::string> origins;
+      const std::string        text
+        = cellfront::read_parameter_file(argv[1], &origins);
+      try
+        {
+          std::istringstream input(text);
+          ParameterAcceptor::initialize(input);
+        }
+      catch (const std::exception &e)
+        {
+          // Name the subsection and the file line of a pattern error.
+          AssertThrow(false,
+                      ExcMessage(cellfront::describe_parameter_error(
+                        text,
+                        origins,
+                        cellfront::error_message(e))));
+        }
       problem.setup();
       return problem.run() ? 0 : 2;
     }

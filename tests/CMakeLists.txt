@@ -23,37 +23,6 @@ foreach(_output ${_mpi_outputs})
   endif()
 endforeach()
 
-# Bad input must stop before any work with a message that names the
-# parameter (and the allowed range where a pattern gives one).
-function(cellfront_input_test name regex)
-  add_test(NAME input_validation.${name}
-    COMMAND cellfront ${CMAKE_CURRENT_SOURCE_DIR}/input_validation/${name}.prm)
-  set_tests_properties(input_validation.${name} PROPERTIES
-    PASS_REGULAR_EXPRESSION "${regex}")
-endfunction()
-cellfront_input_test(negative_time_step
-  "cellfront: error: simulation control/time step = '-1e-3': the allowed values are 'auto' or a positive")
-cellfront_input_test(unknown_choice
-  "cellfront: error: .*entry named convection.*none\\|explicit\\|semi-implicit")
-cellfront_input_test(half_periodic
-  "cellfront: error: boundary conditions/inlet/type and outlet/type")
-cellfront_input_test(inverted_levels
-  "cellfront: error: mesh adaptation/minimum level \\(5\\) must not exceed")
-cellfront_input_test(short_box
-  "cellfront: error: mesh/pre-refinement box takes 0 or 4 values")
-cellfront_input_test(include_cycle
-  "cellfront: error: parameter file .*include_cycle.prm' includes itself")
-cellfront_input_test(empty_file
-  "cellfront: error: the parameter file .*empty_file.prm' sets no parameter")
-cellfront_input_test(too_many_steps
-  "cellfront: error: simulation control/time step .* steps; the allowed range is at most 1e9")
-cellfront_input_test(zero_duration
-  "cellfront: error: simulation control/end time .* must be finite and greater than start time")
-cellfront_input_test(auto_without_cells
-  "cellfront: error: simulation control/time step = auto needs cells")
-cellfront_input_test(adhesion_dimensionless
-  "cellfront: error: adhesion/ligand wall = bottom needs units/system = physical")
-
 add_test(NAME print_parameters COMMAND cellfront --print-parameters)
 set_tests_properties(print_parameters PROPERTIES
   PASS_REGULAR_EXPRESSION "subsection flow solver.*set convection")
@@ -68,6 +37,14 @@ function(cellfront_script_test name script program ok_line)
     PASS_REGULAR_EXPRESSION "${ok_line}"
     FAIL_REGULAR_EXPRESSION "FAILED")
 endfunction()
+
+# Bad input must stop before any work with a message that names the entry
+# (its subsection path) and the allowed range or the reason: one case per
+# line of input_validation/cases.txt (NAME | REGEX), each a small
+# input_validation/NAME.prm, all in this one test (about 1 s per case, two
+# at a time); it prints one line per case.
+cellfront_script_test(input_validation input_validation.sh
+  cellfront "input validation: all [0-9]+ cases refused before any work")
 
 # Capsule in shear: tank-treading (D rises and levels off, grows with G, area
 # conserved), from two short coarse runs.

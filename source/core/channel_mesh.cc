@@ -4,7 +4,9 @@
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace cellfront
 {
@@ -54,6 +56,28 @@ namespace cellfront
                              "(x0, y0, x1, y1), not "
                              + std::to_string(pre_refinement_box.size())
                              + "."));
+      // The coarse mesh has round(L/h0) x round(H/h0) nearly square cells:
+      // a coarse cell larger than the channel's smaller side gives one row
+      // of cells that are not square (and a scene that resolves nothing).
+      const auto str = [](const double x) {
+        std::ostringstream s;
+        s << x;
+        return s.str();
+      };
+      const double side = std::min(channel_length, channel_height);
+      AssertThrow(std::isfinite(channel_length) && std::isfinite(channel_height)
+                    && coarse_cell_size <= side,
+                  ExcMessage("mesh/coarse cell size = '" + str(coarse_cell_size)
+                             + "': larger than the channel (channel length = "
+                             + str(channel_length)
+                             + ", channel height = " + str(channel_height)
+                             + "); the allowed range is (0, " + str(side)
+                             + "]."));
+      if (!pre_refinement_box.empty())
+        AssertThrow(pre_refinement_box[0] < pre_refinement_box[2]
+                      && pre_refinement_box[1] < pre_refinement_box[3],
+                    ExcMessage("mesh/pre-refinement box = x0, y0, x1, y1 "
+                               "needs x0 < x1 and y0 < y1."));
     });
   }
 
@@ -86,6 +110,33 @@ namespace cellfront
     const double h = coarse_cell_size / units.length_scale;
     const double n = std::max(1., static_cast<double>(std::lround(L / h)));
     return L / n / std::pow(2., level);
+  }
+
+
+
+  template <int dim>
+  double
+  ChannelMesh<dim>::estimated_cells(const unsigned int level) const
+  {
+    const double nx
+      = std::max(1., std::round(channel_length / coarse_cell_size));
+    const double ny
+      = std::max(1., std::round(channel_height / coarse_cell_size));
+    double n = nx * ny * std::pow(4., level);
+    if (!pre_refinement_box.empty())
+      {
+        const auto clip = [](const double a, const double lo, const double hi) {
+          return std::min(hi, std::max(lo, a));
+        };
+        const double w = clip(pre_refinement_box[2], 0., channel_length)
+                         - clip(pre_refinement_box[0], 0., channel_length);
+        const double h = clip(pre_refinement_box[3], 0., channel_height)
+                         - clip(pre_refinement_box[1], 0., channel_height);
+        const double fraction = std::max(0., w) * std::max(0., h)
+                                / (channel_length * channel_height);
+        n += n * fraction * (std::pow(4., pre_refinement_steps) - 1.);
+      }
+    return n;
   }
 
 

@@ -1,10 +1,10 @@
 #include <cellfront/core/field_output.h>
+#include <cellfront/core/output_check.h>
 
 #include <deal.II/base/mpi.h>
 
 #include <deal.II/numerics/data_out.h>
 
-#include <filesystem>
 #include <fstream>
 
 namespace cellfront
@@ -64,26 +64,46 @@ namespace cellfront
     data_out.add_data_vector(velocity_dofs, subdomain, "subdomain");
     data_out.build_patches(velocity_dofs.get_fe().degree);
 
-    if (Utilities::MPI::this_mpi_process(comm) == 0)
-      std::filesystem::create_directories(directory);
-    MPI_Barrier(comm);
-    const std::string pvtu
-      = data_out.write_vtu_with_pvtu_record(directory,
-                                            name + name_suffix,
-                                            index,
-                                            comm,
-                                            5);
+    // The directory was created and checked at the start
+    // (Scene::prepare_output_directory); a failure now (a full disk, the
+    // directory removed) names the file and stops every rank.
+    const std::string base
+      = name + name_suffix + "_" + Utilities::int_to_string(index, 5);
+    std::string pvtu, cause;
+    try
+      {
+        pvtu = data_out.write_vtu_with_pvtu_record(directory,
+                                                   name + name_suffix,
+                                                   index,
+                                                   comm,
+                                                   5);
+      }
+    catch (const std::exception &)
+      {
+        cause = last_system_error();
+      }
+    check_written(comm,
+                  !cause.empty(),
+                  directory + base + ".pvtu (or its .vtu pieces)",
+                  cause);
     if (time_series)
       {
         // Time in ms in physical mode, else in solver units.
         const double t
           = units.physical() ? time * units.time_scale * 1e3 : time;
         pvd_records.emplace_back(t, pvtu);
+        bool failed = false;
         if (Utilities::MPI::this_mpi_process(comm) == 0)
           {
             std::ofstream pvd(directory + name + ".pvd");
-            DataOutBase::write_pvd_record(pvd, pvd_records);
+            if (pvd)
+              DataOutBase::write_pvd_record(pvd, pvd_records);
+            pvd.close();
+            failed = !pvd;
+            if (failed)
+              cause = last_system_error();
           }
+        check_written(comm, failed, directory + name + ".pvd", cause);
       }
     return pvtu;
   }

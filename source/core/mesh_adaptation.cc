@@ -25,8 +25,16 @@ namespace cellfront
                   "Adapt every this many time steps.",
                   this->prm,
                   Patterns::Integer(1));
-    add_parameter("minimum level", minimum_level, "Coarsest level allowed.");
-    add_parameter("maximum level", maximum_level, "Finest level allowed.");
+    add_parameter("minimum level",
+                  minimum_level,
+                  "Coarsest level allowed.",
+                  this->prm,
+                  Patterns::Integer(0, 30));
+    add_parameter("maximum level",
+                  maximum_level,
+                  "Finest level allowed (see 'maximum estimated dofs').",
+                  this->prm,
+                  Patterns::Integer(0, 30));
     add_parameter("refine fraction",
                   refine_fraction,
                   "Fraction of the indicator's total to refine.",
@@ -38,6 +46,20 @@ namespace cellfront
                   this->prm,
                   Patterns::Double(0, 1));
 
+    add_parameter(
+      "maximum estimated dofs",
+      maximum_estimated_dofs,
+      "Before the mesh is built, its degrees of freedom (velocity and "
+      "pressure) are estimated from the refinement levels: with type none, "
+      "the whole channel at the initial global refinement (plus the "
+      "pre-refinement box and the cycles of a space convergence study); "
+      "with kelly, the whole channel at the maximum level; with front band, "
+      "the channel at the minimum level plus a band of the maximum level "
+      "along every front. A scene above this limit is refused (a maximum "
+      "level of 25 would otherwise allocate without bound); raise it for a "
+      "machine with the memory (about 1-2 kB per dof).",
+      this->prm,
+      Patterns::Double(1));
     parse_parameters_call_back.connect([this]() {
       AssertThrow(minimum_level <= maximum_level,
                   ExcMessage("mesh adaptation/minimum level ("

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -16,7 +17,8 @@ namespace cellfront
     void
     expand(const std::filesystem::path        &file,
            std::vector<std::filesystem::path> &chain,
-           std::ostringstream                 &out)
+           std::ostringstream                 &out,
+           std::vector<std::string>           &origins)
     {
       using dealii::ExcMessage;
       std::error_code             error;
@@ -42,8 +44,10 @@ namespace cellfront
                                        " (included by" + where.substr(3) + ")")
                     + "."));
       chain.insert(chain.begin(), canonical);
+      unsigned int number = 0;
       for (std::string line; std::getline(in, line);)
         {
+          ++number;
           const auto first = line.find_first_not_of(" \t");
           if (first != std::string::npos
               && line.compare(first, 8, "include ") == 0)
@@ -55,10 +59,14 @@ namespace cellfront
               std::filesystem::path included(name);
               if (included.is_relative())
                 included = file.parent_path() / included;
-              expand(included, chain, out);
+              expand(included, chain, out, origins);
             }
           else
-            out << line << '\n';
+            {
+              out << line << '\n';
+              origins.push_back(file.string() + ", line "
+                                + std::to_string(number));
+            }
         }
       chain.erase(chain.begin());
     }
@@ -67,11 +75,15 @@ namespace cellfront
 
 
   std::string
-  read_parameter_file(const std::string &file)
+  read_parameter_file(const std::string        &file,
+                      std::vector<std::string> *origins)
   {
     std::vector<std::filesystem::path> chain;
     std::ostringstream                 out;
-    expand(file, chain, out);
+    std::vector<std::string>           lines_from;
+    expand(file, chain, out, lines_from);
+    if (origins)
+      *origins = lines_from;
     const std::string text = out.str();
 
     std::istringstream lines(text);
@@ -89,5 +101,70 @@ namespace cellfront
                     "(cellfront --print-parameters lists them with their "
                     "defaults)."));
     return text;
+  }
+} // namespace cellfront
+
+
+
+namespace cellfront
+{
+  std::string
+  describe_parameter_error(const std::string              &text,
+                           const std::vector<std::string> &origins,
+                           const std::string              &message)
+  {
+    std::smatch where;
+    if (!std::regex_search(message,
+                           where,
+                           std::regex("Line <([0-9]+)> of file <[^>]*>: *")))
+      return message;
+    const unsigned int line_number = std::stoul(where[1].str());
+    // The subsection path at that line of the expanded text.
+    std::vector<std::string> path;
+    std::istringstream       lines(text);
+    std::string              line;
+    for (unsigned int n = 1; n < line_number && std::getline(lines, line); ++n)
+      {
+        line = line.substr(0, line.find('#'));
+        std::istringstream words(line);
+        std::string        word;
+        words >> word;
+        if (word == "subsection")
+          {
+            std::string name;
+            std::getline(words, name);
+            name.erase(0, name.find_first_not_of(" \t"));
+            name.erase(name.find_last_not_of(" \t\r") + 1);
+            path.push_back(name);
+          }
+        else if (word == "end" && !path.empty())
+          path.pop_back();
+      }
+    std::string section;
+    for (const auto &p : path)
+      section += p + "/";
+    const std::string origin
+      = line_number >= 1 && line_number <= origins.size() ?
+          origins[line_number - 1] :
+          "line " + std::to_string(line_number);
+    const std::string rest = where.suffix().str();
+    std::smatch       entry;
+    if (std::regex_match(
+          rest,
+          entry,
+          std::regex("The entry value (.*) for the entry named (.*) does not "
+                     "match the given pattern: (.*)")))
+      {
+        std::string value = entry[1].str();
+        value.erase(0, value.find_first_not_of(" \t"));
+        value.erase(value.find_last_not_of(" \t") + 1);
+        return section + entry[2].str() + " = '" + value
+               + "': the allowed values are " + entry[3].str() + " (" + origin
+               + ").";
+      }
+    return (section.empty() ?
+              std::string("at the top level") :
+              "in subsection " + section.substr(0, section.size() - 1))
+           + " (" + origin + "): " + rest;
   }
 } // namespace cellfront

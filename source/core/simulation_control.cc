@@ -73,12 +73,25 @@ namespace cellfront
                   Patterns::Double(0));
     add_parameter("progress interval",
                   progress_interval,
-                  "Print a progress line every this many steps (0: never).");
+                  "Print a progress line every this many steps (0: never).",
+                  this->prm,
+                  Patterns::Integer(0));
     add_parameter("output interval",
                   output_interval,
                   "Write ParaView output every this many steps, and at the "
-                  "last step (0: never).");
-    add_parameter("output directory", output_directory);
+                  "last step (0: never).",
+                  this->prm,
+                  Patterns::Integer(0));
+    add_parameter(
+      "output directory",
+      output_directory,
+      "Folder of every output file (relative: to the working directory); "
+      "created if needed. Before the mesh is built it is checked to be "
+      "writable, and the files an earlier run of this program left there "
+      "are removed: cells.csv, membrane-NNNNN.csv, fronts.h5, fronts.pvd, "
+      "fronts-NNNNN.vtp, and the output name's .pvd, .pvtu and .vtu files "
+      "(with -cycleNN and -last-good); a line says how many (at verbosity "
+      "normal). Other files are never touched.");
     add_parameter("output name", output_name, "Base name of output files.");
     add_parameter("stop after detachment",
                   stop_after_detachment,

@@ -1,5 +1,11 @@
 #include <cellfront/core/units.h>
 
+#include <deal.II/base/exceptions.h>
+
+#include <cmath>
+#include <sstream>
+#include <utility>
+
 namespace cellfront
 {
   Units::Units()
@@ -42,6 +48,7 @@ namespace cellfront
   void
   Units::set_reference_viscosity(const double mu0)
   {
+    reference_viscosity = mu0;
     if (!physical())
       return;
     length_scale    = cell_radius_um;
@@ -52,6 +59,34 @@ namespace cellfront
     // rho_solver = rho U L / mu0 with U L in m^2/s.
     density_scale       = mu0 / (velocity_scale * length_scale * 1e-12);
     force_density_scale = stress_scale / length_scale; // Pa/um
+  }
+
+
+
+  void
+  Units::check() const
+  {
+    if (!physical())
+      return;
+    const std::pair<const char *, double> scales[]
+      = {{"R [um]", length_scale},
+         {"1/k [s]", time_scale},
+         {"kR [um/s]", velocity_scale},
+         {"mu0 k [Pa]", stress_scale},
+         {"mu0 / (kR R) [kg/m^3]", density_scale},
+         {"mu0 k / R [Pa/um]", force_density_scale}};
+    for (const auto &[name, value] : scales)
+      {
+        std::ostringstream s;
+        s << "units/cell radius = '" << cell_radius_um
+          << "', units/shear rate = '" << shear_rate
+          << "' and material/viscosity = '" << reference_viscosity
+          << "' give the scale " << name << " = " << value
+          << "; every scale must be finite and positive (and within "
+             "[1e-100, 1e100]).";
+        AssertThrow(std::isfinite(value) && value >= 1e-100 && value <= 1e100,
+                    dealii::ExcMessage(s.str()));
+      }
   }
 
 

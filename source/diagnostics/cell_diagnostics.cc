@@ -1,14 +1,18 @@
+#include <cellfront/core/error_message.h>
+#include <cellfront/core/output_check.h>
 #include <cellfront/core/units.h>
 #include <cellfront/diagnostics/cell_diagnostics.h>
 
 #include <deal.II/base/data_out_base.h>
 #include <deal.II/base/hdf5.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 
 #include <deal.II/lac/full_matrix.h>
 
 #include <filesystem>
 #include <iomanip>
+#include <stdexcept>
 
 namespace cellfront
 {
@@ -38,15 +42,25 @@ namespace cellfront
     template <int dim>
     CellDiagnostics<dim>::CellDiagnostics(const std::string &directory,
                                           const Units       &units,
-                                          const bool         root)
+                                          const MPI_Comm     comm)
       : directory(directory + "/")
       , units(units)
-      , root(root)
+      , comm(comm)
+      , root(Utilities::MPI::this_mpi_process(comm) == 0)
     {
+      const std::string file = this->directory + "cells.csv";
+      if (root)
+        {
+          std::error_code error;
+          std::filesystem::create_directories(directory, error);
+          csv.open(file);
+        }
+      check_written(comm,
+                    root && !csv,
+                    file,
+                    root && !csv ? last_system_error() : "");
       if (!root)
         return;
-      std::filesystem::create_directories(directory);
-      csv.open(this->directory + "cells.csv");
       const std::string L = units.physical() ? "um" : "-";
       const std::string V = units.physical() ? "um/s" : "-";
       const std::string T = units.physical() ? "uN/m" : "-";
@@ -123,8 +137,18 @@ namespace cellfront
             row(*cells[i].nucleus, "nucleus", false);
         }
       previous_time = time;
+      std::string cause;
       if (root)
-        csv.flush();
+        {
+          csv.flush();
+          if (!csv)
+            cause = last_system_error();
+          // Rows written to a file that was removed (with its directory)
+          // would be lost without an error.
+          else if (!std::filesystem::exists(directory + "cells.csv"))
+            cause = "the file (or its directory) was removed during the run";
+        }
+      check_written(comm, !cause.empty(), directory + "cells.csv", cause);
     }
 
 
@@ -139,8 +163,39 @@ namespace cellfront
       const std::vector<Tensor<1, dim>>   &forces,
       const MarkerProfiles<dim>           &extra)
     {
-      if (!root)
-        return;
+      // Rank 0 writes; every rank learns whether it could.
+      std::string failed_file, cause;
+      if (root)
+        try
+          {
+            write_front_files(index, time, cells, tensions, forces, extra);
+          }
+        catch (const std::exception &e)
+          {
+            const std::string m = e.what();
+            failed_file         = m.substr(0, m.find('\n'));
+            cause               = m.substr(m.find('\n') + 1);
+          }
+      check_written(comm, !failed_file.empty(), failed_file, cause);
+    }
+
+
+
+    template <int dim>
+    void
+    CellDiagnostics<dim>::write_front_files(
+      const unsigned int                   index,
+      const double                         time,
+      const std::vector<front::Cell<dim>> &cells,
+      const std::vector<double>           &tensions,
+      const std::vector<Tensor<1, dim>>   &forces,
+      const MarkerProfiles<dim>           &extra)
+    {
+      // Throws "FILE\nCAUSE" when a file cannot be written.
+      const auto check = [](const std::ofstream &out, const std::string &file) {
+        if (!out)
+          throw std::runtime_error(file + "\n" + last_system_error());
+      };
       const double      L      = units.length_scale;
       const double      T      = units.stress_scale * units.length_scale;
       const std::string number = Utilities::int_to_string(index, 5);
@@ -162,7 +217,9 @@ namespace cellfront
 
       // Profiles along the fronts.
       {
-        std::ofstream out(directory + "membrane-" + number + ".csv");
+        const std::string file = directory + "membrane-" + number + ".csv";
+        std::ofstream     out(file);
+        check(out, file);
         out << "# time = " << t_out << (units.physical() ? " ms" : "")
             << "; s: arc length from marker 0, counter-clockwise\n"
             << "# lengths [" << (units.physical() ? "um" : "-")
@@ -200,24 +257,33 @@ namespace cellfront
               }
             offset += fronts[j]->n_markers();
           }
+        out.close();
+        check(out, file);
       }
 
       // Marker coordinates in HDF5.
       {
         const std::string file_name = directory + "fronts.h5";
-        HDF5::File        file(file_name,
-                        index == 0 || !std::filesystem::exists(file_name) ?
-                                 HDF5::File::FileAccessMode::create :
-                                 HDF5::File::FileAccessMode::open);
-        auto              group = file.create_group("output_" + number);
-        group.set_attribute("time", t_out);
-        for (unsigned int j = 0; j < fronts.size(); ++j)
+        try
           {
-            FullMatrix<double> x(fronts[j]->n_markers(), dim);
-            for (unsigned int k = 0; k < fronts[j]->n_markers(); ++k)
-              for (unsigned int d = 0; d < dim; ++d)
-                x(k, d) = fronts[j]->positions()[k][d] * L;
-            group.write_dataset(names[j], x);
+            HDF5::File file(file_name,
+                            index == 0 || !std::filesystem::exists(file_name) ?
+                              HDF5::File::FileAccessMode::create :
+                              HDF5::File::FileAccessMode::open);
+            auto       group = file.create_group("output_" + number);
+            group.set_attribute("time", t_out);
+            for (unsigned int j = 0; j < fronts.size(); ++j)
+              {
+                FullMatrix<double> x(fronts[j]->n_markers(), dim);
+                for (unsigned int k = 0; k < fronts[j]->n_markers(); ++k)
+                  for (unsigned int d = 0; d < dim; ++d)
+                    x(k, d) = fronts[j]->positions()[k][d] * L;
+                group.write_dataset(names[j], x);
+              }
+          }
+        catch (const std::exception &e)
+          {
+            throw std::runtime_error(file_name + "\nHDF5: " + error_message(e));
           }
       }
 
@@ -225,7 +291,8 @@ namespace cellfront
       {
         const std::string name = "fronts-" + number + ".vtp";
         std::ofstream     out(directory + name);
-        unsigned int      n_points = 0;
+        check(out, directory + name);
+        unsigned int n_points = 0;
         for (const auto *f : fronts)
           n_points += f->n_markers();
         out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" "
@@ -260,9 +327,14 @@ namespace cellfront
             out << end << '\n';
           }
         out << "</DataArray>\n</Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+        out.close();
+        check(out, directory + name);
         pvd_records.emplace_back(t_out, name);
         std::ofstream pvd(directory + "fronts.pvd");
+        check(pvd, directory + "fronts.pvd");
         DataOutBase::write_pvd_record(pvd, pvd_records);
+        pvd.close();
+        check(pvd, directory + "fronts.pvd");
       }
     }
 

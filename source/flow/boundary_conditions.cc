@@ -66,10 +66,9 @@ namespace cellfront
                                             "periodic"));
           leave_subsection();
           velocity_functions.emplace_back(
-            std::make_unique<
-              ParameterAcceptorProxy<Functions::ParsedFunction<dim>>>(
-              "/boundary conditions/" + side_names[s] + "/velocity",
-              dim));
+            std::make_unique<UserFunction<dim>>("/boundary conditions/"
+                                                  + side_names[s] + "/velocity",
+                                                dim));
           set_zero_default(*velocity_functions.back(), dim);
         }
       add_parameter("inflow ramp time",
@@ -127,6 +126,19 @@ namespace cellfront
       if (time <= 0.)
         return 0.;
       return 0.5 * (1. - std::cos(M_PI * time / tr));
+    }
+
+
+
+    template <int dim>
+    void
+    BoundaryConditions<dim>::check_functions(
+      const std::vector<Point<dim>> &points,
+      const std::vector<double>     &times) const
+    {
+      for (unsigned int s = 0; s < 4; ++s)
+        if (types[s] == Type::velocity)
+          velocity_functions[s]->check(points, times);
     }
 
 

@@ -72,6 +72,19 @@ namespace cellfront
 
 
     template <int dim>
+    void
+    MaterialModel<dim>::check_functions(const std::vector<Point<dim>> &points,
+                                        const std::vector<double> &times) const
+    {
+      if (model != "function")
+        return;
+      density_function.check(points, times, /*positive=*/true);
+      viscosity_function.check(points, times, /*positive=*/true);
+    }
+
+
+
+    template <int dim>
     double
     MaterialModel<dim>::constant_density() const
     {

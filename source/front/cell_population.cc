@@ -4,6 +4,7 @@
 #include <cellfront/front/initial_shapes.h>
 
 #include <cmath>
+#include <sstream>
 
 namespace cellfront
 {
@@ -163,6 +164,39 @@ namespace cellfront
                                  "radius) = (0, "
                                  + std::to_string(2 * radius) + ")."));
       });
+    }
+
+
+
+    template <int dim>
+    void
+    CellPopulation<dim>::check(const Units &units) const
+    {
+      if (empty())
+        return;
+      const double tension_scale = units.stress_scale * units.length_scale;
+      const double bending_scale
+        = tension_scale * units.length_scale * units.length_scale;
+      // In solver units a value beyond 1e30 (or a non-zero one below
+      // 1e-30) leaves no room for the products of the assembly.
+      const auto check_value =
+        [](const std::string &entry, const double value, const double scale) {
+          const double solver = value / scale;
+          if (value == 0.)
+            return;
+          std::ostringstream s;
+          s << "cells/" << entry << " = '" << value << "': is " << solver
+            << " in solver units; the allowed range is [1e-30, 1e30] in solver "
+               "units (finite and representable).";
+          AssertThrow(std::isfinite(solver) && std::abs(solver) <= 1e30
+                        && std::abs(solver) >= 1e-30,
+                      ExcMessage(s.str()));
+        };
+      check_value("membrane stiffness", membrane_stiffness, tension_scale);
+      check_value("nucleus stiffness", nucleus_stiffness, tension_scale);
+      check_value("bending rigidity", bending_rigidity, bending_scale);
+      check_value("nucleus bending rigidity", nucleus_bending, bending_scale);
+      check_value("radius", radius, units.length_scale);
     }
 
 

@@ -238,7 +238,7 @@ namespace cellfront
             = std::make_unique<diagnostics::CellDiagnostics<dim>>(
               scene.control.output_directory,
               units,
-              Utilities::MPI::this_mpi_process(scene.mpi_communicator) == 0);
+              scene.mpi_communicator);
           const auto a = adhesion ? adhesion->summaries(fronts->cells()) :
                                     std::vector<adhesion::MicrovilliSummary>();
           cell_diagnostics->write_time_series(clock.time(),
@@ -777,6 +777,10 @@ namespace cellfront
       verbose_out.set_condition(
         !control.quiet()
         && Utilities::MPI::this_mpi_process(mpi_communicator) == 0);
+      // Everything else that can be checked without a mesh; then the output
+      // directory (only a scene that passed every check clears it).
+      check_before_work();
+      prepare_output_directory();
     }
 
 

@@ -52,6 +52,12 @@ namespace cellfront
     double
     cell_size(const unsigned int level, const Units &units) const;
 
+    /// Cells of the mesh with every coarse cell refined `level` times and
+    /// the pre-refinement box its steps more (a double: the count may be
+    /// far beyond any integer type; it is checked before the mesh is built).
+    double
+    estimated_cells(const unsigned int level) const;
+
     unsigned int initial_global_refinement = 2;
 
   private:

@@ -52,5 +52,8 @@ namespace cellfront
     unsigned int maximum_level    = 6;
     double       refine_fraction  = 0.3;
     double       coarsen_fraction = 0.05;
+    /// Refuse a scene whose mesh, estimated from its levels before it is
+    /// built, would have more degrees of freedom than this.
+    double maximum_estimated_dofs = 1e7;
   };
 } // namespace cellfront

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace cellfront
 {
@@ -13,5 +14,18 @@ namespace cellfront
    * that sets no parameter (it would silently run the built-in defaults).
    */
   std::string
-  read_parameter_file(const std::string &file);
+  read_parameter_file(const std::string        &file,
+                      std::vector<std::string> *origins = nullptr);
+
+  /**
+   * A parse error of deal.II's ParameterHandler ("Line <N> of file <...>:
+   * ...", of the expanded `text`) restated with the subsection path of line
+   * N and the file and line it came from (`origins`, from
+   * read_parameter_file()): "SECTION/ENTRY = 'VALUE': the allowed values are
+   * PATTERN (FILE, line M)." Other messages are returned unchanged.
+   */
+  std::string
+  describe_parameter_error(const std::string              &text,
+                           const std::vector<std::string> &origins,
+                           const std::string              &message);
 } // namespace cellfront

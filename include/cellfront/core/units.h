@@ -44,6 +44,12 @@ namespace cellfront
     void
     set_reference_viscosity(const double mu0);
 
+    /// Check, before any work, that every scale is finite and positive (a
+    /// shear rate, cell radius or viscosity of 1e308 overflows them); throws
+    /// naming the entries.
+    void
+    check() const;
+
     /// Reynolds number Re = rho k R^2 / mu0 for a fluid of density rho in
     /// the file's units (rho itself in dimensionless mode).
     double
@@ -59,5 +65,6 @@ namespace cellfront
     std::string system;
     double      cell_radius_um;
     double      shear_rate;
+    double      reference_viscosity = 1.;
   };
 } // namespace cellfront

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <mpi.h>
+
 namespace cellfront
 {
   class Units;
@@ -52,15 +54,18 @@ namespace cellfront
      * coordinates in fronts.h5 (one group per output, one dataset per front)
      * and the fronts as VTK polylines (fronts-NNNNN.vtp, fronts.pvd) for
      * ParaView. Lengths in um, times in ms, tensions and forces per depth in
-     * uN/m in physical mode; solver units otherwise. Rank 0 writes.
+     * uN/m in physical mode; solver units otherwise. Rank 0 writes; the
+     * write functions are collective (a failure stops every rank).
      */
     template <int dim>
     class CellDiagnostics
     {
     public:
+      /// Rank 0 of `comm` writes; a write that fails stops every rank
+      /// with a message naming the file and the cause.
       CellDiagnostics(const std::string &directory,
                       const Units       &units,
-                      const bool         root);
+                      const MPI_Comm     comm);
 
       /// One row per cell in cells.csv; `tensions` of every segment of all
       /// fronts (front::membrane_forces()); `adhesion` (one summary per
@@ -90,8 +95,18 @@ namespace cellfront
       }
 
     private:
+      /// write_fronts() on rank 0; throws "FILE\nCAUSE" on a failure.
+      void
+      write_front_files(const unsigned int                         index,
+                        const double                               time,
+                        const std::vector<front::Cell<dim>>       &cells,
+                        const std::vector<double>                 &tensions,
+                        const std::vector<dealii::Tensor<1, dim>> &forces,
+                        const MarkerProfiles<dim>                 &extra);
+
       std::string                                 directory;
       const Units                                &units;
+      MPI_Comm                                    comm;
       bool                                        root;
       std::ofstream                               csv;
       std::vector<FrontMeasures<dim>>             last_membrane;

@@ -1,7 +1,8 @@
 #pragma once
 
+#include <cellfront/core/user_function.h>
+
 #include <deal.II/base/parameter_acceptor.h>
-#include <deal.II/base/parsed_function.h>
 
 #include <deal.II/lac/affine_constraints.h>
 
@@ -87,6 +88,13 @@ namespace cellfront
         const dealii::DoFHandler<dim>     &dof_handler,
         dealii::AffineConstraints<double> &constraints) const;
 
+      /// Evaluate the 'velocity' function of every side of type velocity at
+      /// the points (file units) at the times, before any work; throws
+      /// naming the function when a value is not finite.
+      void
+      check_functions(const std::vector<dealii::Point<dim>> &points,
+                      const std::vector<double>             &times) const;
+
       /// Ramp factor of the Poiseuille inflow at a time in solver units.
       double
       ramp(const double time) const;
@@ -96,8 +104,7 @@ namespace cellfront
       std::array<Type, 4>        types;
       double                     ramp_time = 0.;
 
-      mutable std::vector<std::unique_ptr<
-        dealii::ParameterAcceptorProxy<dealii::Functions::ParsedFunction<dim>>>>
+      mutable std::vector<std::unique_ptr<UserFunction<dim>>>
         velocity_functions;
 
       double length_scale = 1., time_scale = 1., velocity_scale = 1.;

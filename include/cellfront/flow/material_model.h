@@ -1,7 +1,8 @@
 #pragma once
 
+#include <cellfront/core/user_function.h>
+
 #include <deal.II/base/parameter_acceptor.h>
-#include <deal.II/base/parsed_function.h>
 #include <deal.II/base/point.h>
 
 #include <deal.II/grid/tria.h>
@@ -79,6 +80,13 @@ namespace cellfront
         return viscosity;
       }
 
+      /// With model 'function': evaluate rho and mu at the points (file
+      /// units) at the times, before any work; throws naming the function
+      /// when a value is not finite and positive.
+      void
+      check_functions(const std::vector<dealii::Point<dim>> &points,
+                      const std::vector<double>             &times) const;
+
       /// Constant values in solver units.
       double
       constant_density() const;
@@ -100,12 +108,8 @@ namespace cellfront
       double      viscosity = 1.;
 
       // Mutable: evaluating at a time sets the function's time.
-      mutable dealii::ParameterAcceptorProxy<
-        dealii::Functions::ParsedFunction<dim>>
-        density_function;
-      mutable dealii::ParameterAcceptorProxy<
-        dealii::Functions::ParsedFunction<dim>>
-        viscosity_function;
+      mutable UserFunction<dim> density_function;
+      mutable UserFunction<dim> viscosity_function;
 
       double length_scale = 1., time_scale = 1., density_scale = 1.,
              viscosity_scale = 1.;

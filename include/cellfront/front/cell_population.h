@@ -108,6 +108,20 @@ namespace cellfront
       {
         return shape == "none";
       }
+
+      /// Check, before any work, that the membranes' stiffness and bending
+      /// rigidity are finite and representable in solver units; throws
+      /// naming the entry.
+      void
+      check(const Units &units) const;
+
+      /// The entry that places the cells: "cells/centres" or "cells/marker
+      /// files" (for messages).
+      std::string
+      position_entry() const
+      {
+        return shape == "file" ? "cells/marker files" : "cells/centres";
+      }
       bool
       has_nucleus() const
       {

@@ -6,6 +6,7 @@
 #include <cellfront/core/mesh_adaptation.h>
 #include <cellfront/core/simulation_control.h>
 #include <cellfront/core/units.h>
+#include <cellfront/core/user_function.h>
 #include <cellfront/coupling/coupling_parameters.h>
 #include <cellfront/flow/boundary_conditions.h>
 #include <cellfront/flow/flow_parameters.h>
@@ -14,7 +15,6 @@
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/parameter_acceptor.h>
-#include <deal.II/base/parsed_function.h>
 
 namespace cellfront
 {
@@ -46,6 +46,17 @@ namespace cellfront
     private:
       class Run;
 
+      /// Everything that can be checked without a mesh (scene_checks.cc):
+      /// scales and derived quantities finite, the cells inside the channel
+      /// and apart, the mesh size estimated from its levels, every user
+      /// function evaluated at a few points. Throws naming the parameter.
+      void
+      check_before_work();
+      /// Create the output directory, check that it is writable and remove
+      /// the files of an earlier run (scene_checks.cc).
+      void
+      prepare_output_directory();
+
       MPI_Comm                   mpi_communicator;
       dealii::ConditionalOStream pcout;
       dealii::ConditionalOStream verbose_out;
@@ -62,8 +73,7 @@ namespace cellfront
       coupling::CouplingParameters  coupling_parameters;
       adhesion::AdhesionParameters  adhesion_parameters;
 
-      using ParsedFunction = dealii::ParameterAcceptorProxy<
-        dealii::Functions::ParsedFunction<dim>>;
+      using ParsedFunction = UserFunction<dim>;
       ParsedFunction initial_velocity;
       ParsedFunction initial_pressure;
       ParsedFunction body_force;
