@@ -46,6 +46,12 @@ endfunction()
 cellfront_script_test(input_validation input_validation.sh
   cellfront "input validation: all [0-9]+ cases refused before any work")
 
+# The output directory: a rerun removes the files of an earlier run (only
+# those this program writes) and says so; a write failure during the run
+# (the directory removed) names the file and stops with status 1.
+cellfront_script_test(output_directory output_directory.sh
+  cellfront "output directory checks: OK")
+
 # Capsule in shear: tank-treading (D rises and levels off, grows with G, area
 # conserved), from two short coarse runs.
 cellfront_script_test(capsule_shear.tank_treading capsule_tank_treading.sh

@@ -5,6 +5,7 @@
 
 #include <deal.II/numerics/data_out.h>
 
+#include <filesystem>
 #include <fstream>
 
 namespace cellfront
@@ -65,8 +66,16 @@ namespace cellfront
     data_out.build_patches(velocity_dofs.get_fe().degree);
 
     // The directory was created and checked at the start
-    // (Scene::prepare_output_directory); a failure now (a full disk, the
-    // directory removed) names the file and stops every rank.
+    // (Scene::prepare_output_directory) if the scene writes output; only the
+    // last good state of a scene that writes nothing else creates it here.
+    // A failure (a full disk, the directory removed) names the file and
+    // stops every rank.
+    if (!time_series && Utilities::MPI::this_mpi_process(comm) == 0)
+      {
+        std::error_code error;
+        std::filesystem::create_directories(directory, error);
+      }
+    MPI_Barrier(comm);
     const std::string base
       = name + name_suffix + "_" + Utilities::int_to_string(index, 5);
     std::string pvtu, cause;

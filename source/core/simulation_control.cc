@@ -85,8 +85,9 @@ namespace cellfront
     add_parameter(
       "output directory",
       output_directory,
-      "Folder of every output file (relative: to the working directory); "
-      "created if needed. Before the mesh is built it is checked to be "
+      "Folder of every output file (relative: to the working directory). "
+      "When the scene writes output (it has cells, or an output interval), "
+      "the folder is created before the mesh is built, checked to be "
       "writable, and the files an earlier run of this program left there "
       "are removed: cells.csv, membrane-NNNNN.csv, fronts.h5, fronts.pvd, "
       "fronts-NNNNN.vtp, and the output name's .pvd, .pvtu and .vtu files "

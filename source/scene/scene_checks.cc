@@ -419,8 +419,13 @@ namespace cellfront
       namespace fs                 = std::filesystem;
       const std::string &directory = control.output_directory;
       const std::string &name      = control.output_name;
-      std::string        problem;
-      unsigned int       n_removed = 0;
+      // A scene without cells and without output interval writes nothing
+      // (only the last good state after a failure, which creates the
+      // directory then): its directory is neither created nor cleared.
+      if (cell_population.empty() && control.output_interval == 0)
+        return;
+      std::string  problem;
+      unsigned int n_removed = 0;
       if (Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
         try
           {
