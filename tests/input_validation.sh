@@ -9,7 +9,9 @@
 # cases refused before any work" when every case passed.
 exe=$1
 src=$2
-limit=${LIMIT:-5}
+limit=${LIMIT:-10}
+# A singleton MPI start without its daemon: about 10% faster.
+export OMPI_MCA_ess_singleton_isolated=1
 dir=$src/tests/input_validation
 table=$dir/cases.txt
 work=$(mktemp -d)

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <map>
+#include <sstream>
 
 namespace cellfront
 {
@@ -112,6 +113,13 @@ namespace cellfront
       time_scale     = units.time_scale;
       velocity_scale = units.velocity_scale;
       height         = channel_height;
+      std::ostringstream ramp;
+      ramp << ramp_time;
+      AssertThrow(std::isfinite(ramp_time / time_scale),
+                  ExcMessage("boundary conditions/inflow ramp time = '"
+                             + ramp.str()
+                             + "': is not finite in solver units; the "
+                               "allowed range is [0, finite)."));
     }
 
 
