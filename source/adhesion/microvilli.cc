@@ -27,9 +27,9 @@ namespace cellfront
       add_parameter("number of microvilli",
                     n_microvilli,
                     "N_mv per cell, at equal arc spacing on the reference "
-                    "membrane.",
+                    "membrane; at most 1e5.",
                     this->prm,
-                    Patterns::Integer(1));
+                    Patterns::Integer(1, 100000));
       add_parameter("depth spacing",
                     depth_spacing_um,
                     "Spacing of microvilli in the depth direction [um]: a 2D "

@@ -51,9 +51,9 @@ namespace cellfront
       add_parameter("number of markers",
                     n_markers,
                     "Markers on each cell membrane (the nucleus gets a share "
-                    "in proportion to its perimeter).",
+                    "in proportion to its perimeter); at most 1e5.",
                     this->prm,
-                    Patterns::Integer(8));
+                    Patterns::Integer(8, 100000));
       add_parameter("contact chord",
                     contact_chord,
                     "Length l0 of the flat bottom of a truncated circle "

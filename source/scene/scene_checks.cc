@@ -195,6 +195,21 @@ namespace cellfront
                                    "max(1, |start time|, |end time|) = "
                                  + str(smallest_step) + " in solver units."));
         }
+      // A time study halves the step per cycle: its last cycle's steps.
+      if (!control.automatic_time_step() && study.refine == "time"
+          && study.n_cycles > 1)
+        {
+          const double steps = (control.end_time - control.start_time)
+                               / control.fixed_time_step()
+                               * std::pow(2., study.n_cycles - 1.);
+          AssertThrow(steps <= 1e9,
+                      ExcMessage("convergence study/number of cycles = "
+                                 + std::to_string(study.n_cycles)
+                                 + " halves simulation control/time step to "
+                                 + str(steps)
+                                 + " steps in the last cycle; the allowed "
+                                   "range is at most 1e9."));
+        }
       if (control.maximum_time_step > 0)
         {
           const double dt = control.maximum_time_step / units.time_scale;
