@@ -4,11 +4,34 @@
 #include <deal.II/lac/vector.h>
 
 #include <cmath>
+#include <iostream>
 #include <sstream>
 
 namespace cellfront
 {
   using namespace dealii;
+
+  namespace
+  {
+    /// deal.II prints muparser's error details to std::cerr before it
+    /// throws; the message of the exception says the same, so keep them
+    /// while this guard lives.
+    class QuietErrorStream
+    {
+    public:
+      QuietErrorStream()
+        : saved(std::cerr.rdbuf(sink.rdbuf()))
+      {}
+      ~QuietErrorStream()
+      {
+        std::cerr.rdbuf(saved);
+      }
+
+    private:
+      std::ostringstream sink;
+      std::streambuf    *saved;
+    };
+  } // namespace
 
   template <int dim>
   UserFunction<dim>::UserFunction(const std::string &section,
@@ -38,6 +61,7 @@ namespace cellfront
     expression = prm.get("Function expression");
     try
       {
+        const QuietErrorStream quiet;
         ParameterAcceptorProxy<
           Functions::ParsedFunction<dim>>::parse_parameters(prm);
       }
@@ -69,6 +93,7 @@ namespace cellfront
             bool        error = false;
             try
               {
+                const QuietErrorStream quiet;
                 this->vector_value(p, values);
                 for (unsigned int c = 0; c < values.size(); ++c)
                   if (!std::isfinite(values[c]) || (positive && values[c] <= 0))

@@ -138,10 +138,11 @@ namespace cellfront
       static_assert(dim == 2, "The checks are two-dimensional for now.");
       // Scales and derived quantities: finite and representable.
       units.check();
-      check_solver_value("material/density",
-                         material.constant_density() * units.density_scale,
-                         material.constant_density(),
-                         "the solver density (Re rho0 / rho0 = Re)");
+      check_solver_value(
+        "material/density",
+        material.constant_density() * units.density_scale,
+        material.constant_density(),
+        "the solver density (in physical units the Reynolds number Re)");
       check_solver_value("material/viscosity",
                          material.constant_viscosity() * units.viscosity_scale,
                          material.constant_viscosity(),
