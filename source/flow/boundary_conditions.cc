@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <map>
+#include <sstream>
 
 namespace cellfront
 {
@@ -66,10 +67,9 @@ namespace cellfront
                                             "periodic"));
           leave_subsection();
           velocity_functions.emplace_back(
-            std::make_unique<
-              ParameterAcceptorProxy<Functions::ParsedFunction<dim>>>(
-              "/boundary conditions/" + side_names[s] + "/velocity",
-              dim));
+            std::make_unique<UserFunction<dim>>("/boundary conditions/"
+                                                  + side_names[s] + "/velocity",
+                                                dim));
           set_zero_default(*velocity_functions.back(), dim);
         }
       add_parameter("inflow ramp time",
@@ -113,6 +113,13 @@ namespace cellfront
       time_scale     = units.time_scale;
       velocity_scale = units.velocity_scale;
       height         = channel_height;
+      std::ostringstream ramp;
+      ramp << ramp_time;
+      AssertThrow(std::isfinite(ramp_time / time_scale),
+                  ExcMessage("boundary conditions/inflow ramp time = '"
+                             + ramp.str()
+                             + "': is not finite in solver units; the "
+                               "allowed range is [0, finite)."));
     }
 
 
@@ -127,6 +134,19 @@ namespace cellfront
       if (time <= 0.)
         return 0.;
       return 0.5 * (1. - std::cos(M_PI * time / tr));
+    }
+
+
+
+    template <int dim>
+    void
+    BoundaryConditions<dim>::check_functions(
+      const std::vector<Point<dim>> &points,
+      const std::vector<double>     &times) const
+    {
+      for (unsigned int s = 0; s < 4; ++s)
+        if (types[s] == Type::velocity)
+          velocity_functions[s]->check(points, times);
     }
 
 
