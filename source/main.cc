@@ -1,6 +1,8 @@
 // cellfront: front-tracking simulation of cell adhesion and detachment in
-// microfluidic channels. Usage: cellfront scene.prm | --print-parameters.
+// microfluidic channels. Usage: cellfront scene.prm | --resume FOLDER
+// [scene.prm] | --print-parameters.
 
+#include <cellfront/core/checkpoint.h>
 #include <cellfront/core/error_message.h>
 #include <cellfront/core/parameter_file.h>
 #include <cellfront/scene/scene.h>
@@ -11,6 +13,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -19,6 +22,9 @@ namespace
   {
     std::cout
       << "usage: cellfront SCENE.prm\n"
+         "       cellfront --resume FOLDER [SCENE.prm]   continue a run from "
+         "its checkpoint\n"
+         "                 (the parameters kept in FOLDER, or SCENE.prm)\n"
          "       cellfront --print-parameters   every parameter with its "
          "documentation and default\n"
          "Run in parallel with: mpirun -np N cellfront SCENE.prm\n";
@@ -32,18 +38,26 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
 
-  if (argc != 2 || std::string(argv[1]) == "--help"
-      || std::string(argv[1]) == "-h")
+  std::vector<std::string> args(argv + 1, argv + argc);
+  std::string              resume;
+  if (args.size() >= 2 && args[0] == "--resume")
+    {
+      resume = args[1];
+      args.erase(args.begin(), args.begin() + 2);
+      if (args.empty())
+        args.push_back(resume + "/parameters.prm");
+    }
+  if (args.size() != 1 || args[0] == "--help" || args[0] == "-h")
     {
       if (root)
         print_usage();
-      return argc == 2 ? 0 : 1;
+      return args.size() == 1 ? 0 : 1;
     }
 
   try
     {
       cellfront::scene::Scene<2> problem(MPI_COMM_WORLD);
-      if (std::string(argv[1]) == "--print-parameters")
+      if (args[0] == "--print-parameters")
         {
           ParameterAcceptor::declare_all_parameters();
           if (root)
@@ -51,9 +65,20 @@ main(int argc, char **argv)
                                                     ParameterHandler::PRM);
           return 0;
         }
+      if (!resume.empty())
+        {
+          // A run killed between the two renames of a checkpoint left its
+          // parameters in FOLDER.previous.
+          const std::string folder = cellfront::checkpoint::find(resume);
+          if (args[0] == resume + "/parameters.prm")
+            args[0] = folder + "/parameters.prm";
+          problem.resume_from(resume);
+        }
       // Includes are resolved from the including file's folder.
-      std::istringstream text(cellfront::read_parameter_file(argv[1]));
-      ParameterAcceptor::initialize(text);
+      const std::string  text = cellfront::read_parameter_file(args[0]);
+      std::istringstream in(text);
+      ParameterAcceptor::initialize(in);
+      problem.set_parameter_text(text);
       problem.setup();
       return problem.run() ? 0 : 2;
     }

@@ -38,12 +38,13 @@ namespace cellfront
     template <int dim>
     CellDiagnostics<dim>::CellDiagnostics(const std::string &directory,
                                           const Units       &units,
-                                          const bool         root)
+                                          const bool         root,
+                                          const bool         resume)
       : directory(directory + "/")
       , units(units)
       , root(root)
     {
-      if (!root)
+      if (!root || resume)
         return;
       std::filesystem::create_directories(directory);
       csv.open(this->directory + "cells.csv");
@@ -137,13 +138,15 @@ namespace cellfront
       const std::vector<front::Cell<dim>> &cells,
       const std::vector<double>           &tensions,
       const std::vector<Tensor<1, dim>>   &forces,
-      const MarkerProfiles<dim>           &extra)
+      const MarkerProfiles<dim>           &extra,
+      const bool                           last_good)
     {
       if (!root)
         return;
       const double      L      = units.length_scale;
       const double      T      = units.stress_scale * units.length_scale;
-      const std::string number = Utilities::int_to_string(index, 5);
+      const std::string number = last_good ? std::string("last-good") :
+                                             Utilities::int_to_string(index, 5);
       const double      t_out
         = units.physical() ? time * units.time_scale * 1e3 : time;
 
@@ -204,12 +207,14 @@ namespace cellfront
 
       // Marker coordinates in HDF5.
       {
-        const std::string file_name = directory + "fronts.h5";
-        HDF5::File        file(file_name,
-                        index == 0 || !std::filesystem::exists(file_name) ?
-                                 HDF5::File::FileAccessMode::create :
-                                 HDF5::File::FileAccessMode::open);
-        auto              group = file.create_group("output_" + number);
+        const std::string file_name
+          = directory + (last_good ? "fronts-last-good.h5" : "fronts.h5");
+        HDF5::File file(file_name,
+                        last_good || index == 0
+                            || !std::filesystem::exists(file_name) ?
+                          HDF5::File::FileAccessMode::create :
+                          HDF5::File::FileAccessMode::open);
+        auto       group = file.create_group("output_" + number);
         group.set_attribute("time", t_out);
         for (unsigned int j = 0; j < fronts.size(); ++j)
           {
@@ -260,10 +265,52 @@ namespace cellfront
             out << end << '\n';
           }
         out << "</DataArray>\n</Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n";
-        pvd_records.emplace_back(t_out, name);
-        std::ofstream pvd(directory + "fronts.pvd");
-        DataOutBase::write_pvd_record(pvd, pvd_records);
+        if (!last_good)
+          {
+            pvd_records.emplace_back(t_out, name);
+            std::ofstream pvd(directory + "fronts.pvd");
+            DataOutBase::write_pvd_record(pvd, pvd_records);
+          }
       }
+    }
+
+
+
+    template <int dim>
+    void
+    CellDiagnostics<dim>::resume(const unsigned int next_output)
+    {
+      if (!root)
+        return;
+      const std::string csv_name = directory + "cells.csv";
+      AssertThrow(std::filesystem::exists(csv_name)
+                    && std::filesystem::file_size(csv_name) >= csv_bytes,
+                  ExcMessage("resuming needs " + csv_name
+                             + " as the run had "
+                               "written it up to the checkpoint (at least "
+                             + std::to_string(csv_bytes) + " bytes)."));
+      // The rows after the checkpoint are written again.
+      std::filesystem::resize_file(csv_name, csv_bytes);
+      csv.open(csv_name, std::ios::out | std::ios::app | std::ios::ate);
+      AssertThrow(csv, ExcMessage("cannot append to " + csv_name + "."));
+
+      const std::string h5_name = directory + "fronts.h5";
+      if (std::filesystem::exists(h5_name))
+        {
+          const hid_t file
+            = H5Fopen(h5_name.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+          AssertThrow(file >= 0,
+                      ExcMessage("cannot open " + h5_name + " to resume."));
+          for (unsigned int k = next_output;; ++k)
+            {
+              const std::string group
+                = "output_" + Utilities::int_to_string(k, 5);
+              if (H5Lexists(file, group.c_str(), H5P_DEFAULT) <= 0)
+                break;
+              H5Ldelete(file, group.c_str(), H5P_DEFAULT);
+            }
+          H5Fclose(file);
+        }
     }
 
     template struct FrontMeasures<2>;

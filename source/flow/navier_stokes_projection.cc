@@ -1157,6 +1157,60 @@ namespace cellfront
 
     template <int dim>
     void
+    NavierStokesProjection<dim>::prepare_for_serialization()
+    {
+      velocity_transfer = std::make_unique<
+        parallel::distributed::SolutionTransfer<dim, VectorType>>(
+        velocity_dofs);
+      pressure_transfer = std::make_unique<
+        parallel::distributed::SolutionTransfer<dim, VectorType>>(
+        pressure_dofs);
+      velocity_transfer->prepare_for_serialization(
+        std::vector<const VectorType *>{&velocity_n, &velocity_nm1});
+      pressure_transfer->prepare_for_serialization(
+        std::vector<const VectorType *>{&pressure_n,
+                                        &increment_n,
+                                        &increment_nm1});
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::deserialize()
+    {
+      // The constraints take the Dirichlet values at the restored time.
+      setup_dofs();
+      velocity_transfer = std::make_unique<
+        parallel::distributed::SolutionTransfer<dim, VectorType>>(
+        velocity_dofs);
+      pressure_transfer = std::make_unique<
+        parallel::distributed::SolutionTransfer<dim, VectorType>>(
+        pressure_dofs);
+      // The values as saved: no constraints are applied (they held when
+      // the vectors were saved, and redistributing could change the last
+      // bit of a constrained value).
+      VectorType                u0(velocity_owned, mpi_communicator), u1(u0);
+      std::vector<VectorType *> velocities = {&u0, &u1};
+      velocity_transfer->deserialize(velocities);
+      velocity_n   = u0;
+      velocity_nm1 = u1;
+
+      VectorType p0(pressure_owned, mpi_communicator), p1(p0), p2(p0);
+      std::vector<VectorType *> pressures = {&p0, &p1, &p2};
+      pressure_transfer->deserialize(pressures);
+      pressure_n    = p0;
+      increment_n   = p1;
+      increment_nm1 = p2;
+      velocity_transfer.reset();
+      pressure_transfer.reset();
+      momentum_matrix_valid = false;
+    }
+
+
+
+    template <int dim>
+    void
     NavierStokesProjection<dim>::match_pressure_mean(Function<dim> &reference)
     {
       // Mean of the reference by quadrature on the current mesh.

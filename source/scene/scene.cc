@@ -1,4 +1,6 @@
 #include <cellfront/adhesion/cell_adhesion.h>
+#include <cellfront/core/archive.h>
+#include <cellfront/core/checkpoint.h>
 #include <cellfront/core/error_message.h>
 #include <cellfront/core/field_output.h>
 #include <cellfront/core/scaled_function.h>
@@ -22,6 +24,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <memory>
@@ -79,6 +83,26 @@ namespace cellfront
       void
       compute_errors();
 
+      /// Checkpoints (cellfront/core/checkpoint.h): due after this step?
+      bool
+      checkpoint_due();
+      /// Write one: the mesh with the flow's history, and state.bin.
+      void
+      write_checkpoint();
+      /// Continue from one, on the mesh and with the state it holds.
+      void
+      load_checkpoint(const std::string &folder);
+      /// Replace the mesh and the flow's history by a checkpoint's.
+      void
+      load_mesh_and_flow(const std::string &folder);
+      /// Everything serial that a resumed run needs (state.bin).
+      template <class Archive>
+      void
+      serialize(Archive &ar);
+      /// With checkpoint/print final state: norms with 17 digits.
+      void
+      print_final_state() const;
+
       Scene             &scene;
       const unsigned int cycle;
       TimerOutput        timer;
@@ -104,6 +128,8 @@ namespace cellfront
       /// The membranes' energy at the start.
       double initial_energy = 0.;
       bool   steady         = false;
+      /// Wall time of the last checkpoint (or of the start) [s].
+      double last_checkpoint_wall = 0.;
     };
 
 
@@ -230,6 +256,7 @@ namespace cellfront
                           << units.time_unit() << "]";
       scene.verbose_out << std::endl;
 
+      const bool resuming = !scene.resume_folder.empty();
       if (fronts)
         {
           fronts->update_forces(adhesion.get());
@@ -238,7 +265,16 @@ namespace cellfront
             = std::make_unique<diagnostics::CellDiagnostics<dim>>(
               scene.control.output_directory,
               units,
-              Utilities::MPI::this_mpi_process(scene.mpi_communicator) == 0);
+              Utilities::MPI::this_mpi_process(scene.mpi_communicator) == 0,
+              resuming);
+        }
+      if (resuming)
+        {
+          load_checkpoint(checkpoint::find(scene.resume_folder));
+          return;
+        }
+      if (fronts)
+        {
           const auto a = adhesion ? adhesion->summaries(fronts->cells()) :
                                     std::vector<adhesion::MicrovilliSummary>();
           cell_diagnostics->write_time_series(clock.time(),
@@ -328,6 +364,8 @@ namespace cellfront
                   }
                 catch (const std::exception &)
                   {
+                    // The state before the failed step: the last that
+                    // passed the checks.
                     write_output(/*last_good=*/true);
                     throw std::runtime_error(
                       reason + "\nThe last good state (t = "
@@ -339,6 +377,8 @@ namespace cellfront
           clock.accept();
           observe();
           adapt();
+          if (checkpoint_due())
+            write_checkpoint();
         }
       report();
       if (scene.study.errors_wanted())
@@ -503,8 +543,10 @@ namespace cellfront
     void
     Scene<dim>::Run::write_output(const bool last_good)
     {
-      if (fronts && !last_good)
+      if (fronts)
         {
+          // After restore() (last good) the forces belong to other markers.
+          fronts->update_forces(adhesion.get());
           diagnostics::MarkerProfiles<dim> profiles;
           if (adhesion)
             profiles.adhesion_force = fronts->adhesion_forces();
@@ -520,7 +562,8 @@ namespace cellfront
                                          fronts->cells(),
                                          fronts->tensions(),
                                          fronts->membrane_forces(),
-                                         profiles);
+                                         profiles,
+                                         last_good);
         }
       if (last_good)
         fields.write(solver->velocity_dof_handler(),
@@ -654,6 +697,8 @@ namespace cellfront
           else
             pcout << "not detached at the end" << std::endl;
         }
+      if (scene.checkpoint.print_final_state)
+        print_final_state();
       if (scene.control.steady_state_tolerance > 0)
         pcout << "Cycle " << cycle << ": steady state "
               << (steady ? "reached" : "NOT reached") << std::endl;
@@ -666,6 +711,209 @@ namespace cellfront
                         << solver->preconditioner_retries()
                         << " after a failed solve), wall time "
                         << wall_clock.wall_time() << " s" << std::endl;
+    }
+
+
+
+    template <int dim>
+    bool
+    Scene<dim>::Run::checkpoint_due()
+    {
+      const CheckpointParameters &c = scene.checkpoint;
+      if (!c.enabled() || clock.finished() || steady || detachment.done())
+        return false;
+      if (c.step_interval > 0 && clock.steps() % c.step_interval == 0)
+        return true;
+      if (c.wall_time_interval > 0)
+        // Rank 0's clock decides for all.
+        return Utilities::MPI::broadcast(scene.mpi_communicator,
+                                         wall_clock.wall_time()
+                                             - last_checkpoint_wall
+                                           >= 60. * c.wall_time_interval,
+                                         0);
+      return false;
+    }
+
+
+
+    template <int dim>
+    template <class Archive>
+    void
+    Scene<dim>::Run::serialize(Archive &ar)
+    {
+      // What must agree between the checkpoint and the scene resuming it.
+      const auto same = [&ar](auto value, const std::string &what) {
+        auto saved = value;
+        ar(saved);
+        AssertThrow(saved == value,
+                    ExcMessage("the checkpoint does not belong to this scene: "
+                               "its "
+                               + what + " differs (" + std::to_string(saved)
+                               + " there, " + std::to_string(value)
+                               + " here)."));
+      };
+      std::string magic = "cellfront checkpoint 1";
+      ar(magic);
+      AssertThrow(magic == "cellfront checkpoint 1",
+                  ExcMessage("not a cellfront checkpoint (state.bin)."));
+      same(static_cast<unsigned int>(dim), "dimension");
+      same(static_cast<unsigned int>(fronts ? fronts->cells().size() : 0),
+           "number of cells");
+      same(static_cast<unsigned long long>(
+             fronts ? front::all_markers(fronts->cells()).size() : 0),
+           "number of markers");
+      same(static_cast<unsigned int>(adhesion != nullptr), "adhesion (on/off)");
+      same(static_cast<unsigned int>(band != nullptr), "front band (on/off)");
+
+      solver->serialize_scalars(ar);
+      ar(clock);
+      if (fronts)
+        ar(*fronts);
+      if (adhesion)
+        ar(*adhesion);
+      if (band)
+        ar(*band);
+      ar(detachment);
+      if (cell_diagnostics)
+        ar(*cell_diagnostics);
+      ar(fields, output_index, deformation_history, initial_energy);
+    }
+
+
+
+    template <int dim>
+    void
+    Scene<dim>::Run::write_checkpoint()
+    {
+      TimerOutput::Scope scope(timer, "checkpoint");
+      const MPI_Comm     comm = scene.mpi_communicator;
+      const std::string  folder
+        = scene.checkpoint.folder(scene.control.output_directory);
+      const std::string tmp = checkpoint::temporary(folder);
+      checkpoint::begin(folder, comm);
+      solver->prepare_for_serialization();
+      triangulation.save(tmp + "/mesh");
+      std::string failure;
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        {
+          {
+            std::ofstream out(tmp + "/parameters.prm");
+            out << scene.parameter_text;
+            std::ofstream info(tmp + "/info.txt");
+            info << "step " << clock.steps() << "\ntime "
+                 << std::setprecision(17) << solver->time() << " ["
+                 << scene.units.time_unit() << "]\nranks "
+                 << Utilities::MPI::n_mpi_processes(comm) << "\n";
+            if (!out || !info)
+              failure = "cannot write parameters.prm or info.txt";
+          }
+          std::ofstream out(tmp + "/state.bin", std::ios::binary);
+          OutArchive    ar(out);
+          serialize(ar);
+          out.close();
+          if (!out)
+            failure = "cannot write " + tmp + "/state.bin";
+        }
+      failure = Utilities::MPI::broadcast(comm, failure, 0);
+      AssertThrow(failure.empty(), ExcMessage("checkpoint: " + failure));
+      checkpoint::commit(folder, comm);
+      // Go on from the checkpoint just written, as a run resumed from it
+      // does: the mesh as loaded (its cells in p4est's order, which can
+      // differ from the order refinement left them in, and with them the
+      // dofs and the round-off of every sum), and the momentum matrix and
+      // its AMG built afresh at the next step (reset_operators()).
+      load_mesh_and_flow(folder);
+      solver->reset_operators();
+      last_checkpoint_wall = wall_clock.wall_time();
+      scene.verbose_out << "checkpoint at step " << clock.steps() << " in "
+                        << folder << std::endl;
+    }
+
+
+
+    template <int dim>
+    void
+    Scene<dim>::Run::load_mesh_and_flow(const std::string &folder)
+    {
+      // Triangulation::load() wants the coarse mesh alone (only a debug
+      // build checks that). Loaded onto a refined mesh, the new cells also
+      // took the places of the cells refinement had left, and their order,
+      // and with it the round-off of every sum over cells, depended on the
+      // mesh before: a resumed run differed from the uninterrupted one by
+      // 1e-11 after eight steps. From the coarse mesh, both have the same.
+      while (triangulation.n_global_levels() > 1)
+        {
+          for (const auto &cell : triangulation.active_cell_iterators())
+            if (cell->is_locally_owned())
+              {
+                cell->clear_refine_flag();
+                if (cell->level() > 0)
+                  cell->set_coarsen_flag();
+              }
+          triangulation.execute_coarsening_and_refinement();
+        }
+      triangulation.load(folder + "/mesh");
+      solver->deserialize();
+    }
+
+
+
+    template <int dim>
+    void
+    Scene<dim>::Run::load_checkpoint(const std::string &folder)
+    {
+      {
+        std::ifstream in(folder + "/state.bin", std::ios::binary);
+        AssertThrow(in, ExcMessage("cannot read " + folder + "/state.bin."));
+        InArchive ar(in);
+        serialize(ar);
+      }
+      // After the scalars: the constraints take the Dirichlet values at the
+      // restored time.
+      load_mesh_and_flow(folder);
+      if (fronts)
+        fronts->update_forces(adhesion.get());
+      if (cell_diagnostics)
+        cell_diagnostics->resume(output_index);
+      last_checkpoint_wall = wall_clock.wall_time();
+      scene.pcout << "resumed from " << folder << " at step " << clock.steps()
+                  << " (t = " << solver->time() << " ["
+                  << scene.units.time_unit() << "]), "
+                  << triangulation.n_global_active_cells() << " cells, "
+                  << solver->n_dofs() << " dofs" << std::endl;
+    }
+
+
+
+    template <int dim>
+    void
+    Scene<dim>::Run::print_final_state() const
+    {
+      char line[256];
+      std::snprintf(line,
+                    sizeof(line),
+                    "final state at step %u, t = %.17g: |u| = %.17g, |p| = "
+                    "%.17g\n",
+                    clock.steps(),
+                    solver->time(),
+                    solver->velocity().l2_norm(),
+                    solver->pressure().l2_norm());
+      scene.pcout << line;
+      if (fronts)
+        {
+          double sx = 0., sy = 0.;
+          for (const auto &x : front::all_markers(fronts->cells()))
+            {
+              sx += x[0];
+              sy += x[1];
+            }
+          std::snprintf(line,
+                        sizeof(line),
+                        "final markers: sum x = %.17g, sum y = %.17g\n",
+                        sx,
+                        sy);
+          scene.pcout << line;
+        }
     }
 
 
@@ -774,6 +1022,12 @@ namespace cellfront
                   ExcMessage("convergence study/refine = time halves a "
                              "constant step: simulation control/time step "
                              "must be a number, not auto."));
+      AssertThrow((!checkpoint.enabled() && resume_folder.empty())
+                    || study.n_cycles == 1,
+                  ExcMessage("checkpoints and --resume are for single runs: "
+                             "convergence study/number of cycles must be 1 "
+                             "with checkpoint/step interval or wall time "
+                             "interval > 0."));
       verbose_out.set_condition(
         !control.quiet()
         && Utilities::MPI::this_mpi_process(mpi_communicator) == 0);

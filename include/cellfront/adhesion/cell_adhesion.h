@@ -72,6 +72,18 @@ namespace cellfront
         return state_version;
       }
 
+      /// Read or write the microvilli and their bonds (checkpoints:
+      /// cellfront/core/archive.h).
+      template <class Archive>
+      void
+      serialize(Archive &ar)
+      {
+        for (auto &m : microvilli)
+          ar(m);
+        if (Archive::is_loading)
+          ++state_version;
+      }
+
     private:
       BondKinetics                     kinetics;
       std::unique_ptr<LigandWall<dim>> wall;

@@ -114,6 +114,20 @@ namespace cellfront
       MicrovilliSummary
       summary(const front::Front<dim> &membrane) const;
 
+      /// Read or write the state of every microvillus and the counts
+      /// (checkpoints: cellfront/core/archive.h).
+      template <class Archive>
+      void
+      serialize(Archive &ar)
+      {
+        ar(microvilli,
+           n_ruptures,
+           n_trailing_ruptures,
+           n_formed,
+           first_rupture_trailing,
+           depth_spacing);
+      }
+
     private:
       struct Microvillus
       {
@@ -122,6 +136,13 @@ namespace cellfront
         bool         bonded  = false;
         double       anchor  = 0.; ///< wall coordinate of the anchor [m]
         double       density = 0.; ///< N_b [1/m^2]
+
+        template <class Archive>
+        void
+        serialize(Archive &ar)
+        {
+          ar(segment, fraction, bonded, anchor, density);
+        }
       };
 
       /// The base of a microvillus on the membrane, in metres.

@@ -39,6 +39,15 @@ namespace cellfront
           const bool                     time_series = true,
           const std::string             &name_suffix = "");
 
+    /// Read or write the time series' records (checkpoints:
+    /// cellfront/core/archive.h).
+    template <class Archive>
+    void
+    serialize(Archive &ar)
+    {
+      ar(pvd_records);
+    }
+
   private:
     std::string                                 directory, name;
     const Units                                &units;

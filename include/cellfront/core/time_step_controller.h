@@ -77,6 +77,15 @@ namespace cellfront
       return n_planned;
     }
 
+    /// Read or write the clock: time, last step, counts (checkpoints:
+    /// cellfront/core/archive.h). The parameters are the scene's.
+    template <class Archive>
+    void
+    serialize(Archive &ar)
+    {
+      ar(t, dt, fixed_step, n_planned, n_accepted, n_retries);
+    }
+
   private:
     const bool   is_automatic;
     const double t0, t1;

@@ -55,6 +55,15 @@ namespace cellfront
         return passes;
       }
 
+      /// Read or write where the fronts were at the last fit (checkpoints:
+      /// cellfront/core/archive.h).
+      template <class Archive>
+      void
+      serialize(Archive &ar)
+      {
+        ar(markers_at_fit);
+      }
+
     private:
       /// Flag and change the mesh once; true if a cell was to be refined.
       bool

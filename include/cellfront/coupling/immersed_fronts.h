@@ -11,6 +11,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 namespace cellfront
@@ -131,6 +132,36 @@ namespace cellfront
       kernel() const
       {
         return delta_kernel;
+      }
+
+      /// Read or write the fronts (markers and reference states) and the
+      /// work done so far, for a checkpoint (cellfront/core/archive.h). After
+      /// reading, the forces are recomputed at the next update_forces(),
+      /// which adds no work for the jump to the read markers.
+      template <class Archive>
+      void
+      serialize(Archive &ar)
+      {
+        for (auto &c : cell_list)
+          {
+            ar(c.membrane);
+            bool nucleus = c.nucleus.has_value();
+            bool saved   = nucleus;
+            ar(saved);
+            if (saved != nucleus)
+              throw std::runtime_error(
+                "the checkpoint's cells and the scene's differ in their "
+                "nuclei.");
+            if (nucleus)
+              ar(*c.nucleus);
+          }
+        ar(work);
+        if (Archive::is_loading)
+          {
+            ++markers_version;
+            work_markers.clear();
+            work_forces.clear();
+          }
       }
 
     private:

@@ -26,6 +26,13 @@ namespace cellfront
       double             D;
       double             theta;
       double             max_tension;
+
+      template <class Archive>
+      void
+      serialize(Archive &ar)
+      {
+        ar(area, area_change, centroid, D, theta, max_tension);
+      }
     };
 
     /// Optional profiles along the fronts, one entry per marker of all
@@ -60,7 +67,8 @@ namespace cellfront
     public:
       CellDiagnostics(const std::string &directory,
                       const Units       &units,
-                      const bool         root);
+                      const bool         root,
+                      const bool         resume = false);
 
       /// One row per cell in cells.csv; `tensions` of every segment of all
       /// fronts (front::membrane_forces()); `adhesion` (one summary per
@@ -74,13 +82,17 @@ namespace cellfront
 
       /// Profiles, HDF5 and VTK of the fronts at output number `index`, with
       /// the tensions and total marker forces of the fronts as they are.
+      /// With `last_good` (the state a failed run went back to) the files
+      /// are membrane-last-good.csv, fronts-last-good.h5 and
+      /// fronts-last-good.vtp, outside the time series.
       void
       write_fronts(const unsigned int                         index,
                    const double                               time,
                    const std::vector<front::Cell<dim>>       &cells,
                    const std::vector<double>                 &tensions,
                    const std::vector<dealii::Tensor<1, dim>> &forces,
-                   const MarkerProfiles<dim>                 &extra = {});
+                   const MarkerProfiles<dim>                 &extra = {},
+                   const bool last_good                             = false);
 
       /// Measures of every cell's membrane at the last time series row.
       const std::vector<FrontMeasures<dim>> &
@@ -88,6 +100,31 @@ namespace cellfront
       {
         return last_membrane;
       }
+
+      /// Read or write what the time series and the front files need to
+      /// go on (checkpoints: cellfront/core/archive.h): the last measures,
+      /// the centroids for the velocities, the ParaView records and the
+      /// length of cells.csv at this point.
+      template <class Archive>
+      void
+      serialize(Archive &ar)
+      {
+        if (!Archive::is_loading && root)
+          csv_bytes = static_cast<unsigned long long>(csv.tellp());
+        ar(last_membrane,
+           previous_centroids,
+           velocities,
+           previous_time,
+           pvd_records,
+           csv_bytes);
+      }
+
+      /// After reading a checkpoint (constructed with `resume`): cut
+      /// cells.csv back to its length at the checkpoint and append from
+      /// there, and remove from fronts.h5 the outputs numbered
+      /// `next_output` and later (a killed run may have written them).
+      void
+      resume(const unsigned int next_output);
 
     private:
       std::string                                 directory;
@@ -99,6 +136,7 @@ namespace cellfront
       std::vector<dealii::Tensor<1, dim>>         velocities;
       double                                      previous_time = 0.;
       std::vector<std::pair<double, std::string>> pvd_records;
+      unsigned long long                          csv_bytes = 0;
     };
   } // namespace diagnostics
 } // namespace cellfront

@@ -58,6 +58,15 @@ namespace cellfront
         return detached() && stop_after > 0 && now - detached_at >= stop_after;
       }
 
+      /// Read or write the bookkeeping (checkpoints:
+      /// cellfront/core/archive.h).
+      template <class Archive>
+      void
+      serialize(Archive &ar)
+      {
+        ar(detached_at, now);
+      }
+
     private:
       double stop_after;
       double detached_at = -1.;

@@ -138,6 +138,39 @@ namespace cellfront
       void
       restore_state(const State &state);
 
+      /// Checkpoints. Before Triangulation::save(): attach the solution
+      /// history (both velocity levels, the pressure and both increments) to
+      /// the mesh, to be written with it.
+      void
+      prepare_for_serialization();
+      /// After Triangulation::load() of a mesh saved so, and after reading
+      /// the scalars (serialize_scalars()): distribute the dofs and read the
+      /// solution history back, value for value. The momentum operator and
+      /// its AMG are built afresh at the next step.
+      void
+      deserialize();
+      /// Read or write the time, the step count, the previous step and the
+      /// increments' step scales (cellfront/core/archive.h).
+      template <class Archive>
+      void
+      serialize_scalars(Archive &ar)
+      {
+        ar(current_time,
+           n_steps,
+           previous_dt,
+           increment_n_scale,
+           increment_nm1_scale);
+      }
+      /// Build the momentum matrix and its AMG afresh at the next step, as a
+      /// run resumed from a checkpoint does: called at every checkpoint, it
+      /// makes the steps after it independent of when the AMG was built
+      /// before, so that a resumed run repeats the uninterrupted one.
+      void
+      reset_operators()
+      {
+        momentum_matrix_valid = false;
+      }
+
       /// Length of the last step taken (0 before the first step).
       double
       previous_time_step() const

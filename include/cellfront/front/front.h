@@ -97,6 +97,15 @@ namespace cellfront
       double
       signed_distance(const dealii::Point<dim> &p) const;
 
+      /// Read or write the markers and the reference state (checkpoints:
+      /// cellfront/core/archive.h).
+      template <class Archive>
+      void
+      serialize(Archive &ar)
+      {
+        ar(x, l_ref, theta_ref, area_ref);
+      }
+
     private:
       std::vector<dealii::Point<dim>> x;
       std::vector<double>             l_ref;

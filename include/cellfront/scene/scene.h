@@ -2,6 +2,7 @@
 
 #include <cellfront/adhesion/microvilli.h>
 #include <cellfront/core/channel_mesh.h>
+#include <cellfront/core/checkpoint.h>
 #include <cellfront/core/convergence_study.h>
 #include <cellfront/core/mesh_adaptation.h>
 #include <cellfront/core/simulation_control.h>
@@ -43,6 +44,22 @@ namespace cellfront
       bool
       run();
 
+      /// Continue the run from the checkpoint in `folder` (or, if that is
+      /// incomplete, `folder.previous`) instead of starting it.
+      void
+      resume_from(const std::string &folder)
+      {
+        resume_folder = folder;
+      }
+
+      /// The parameter file as read (includes resolved): checkpoints keep
+      /// it, so that `cellfront --resume FOLDER` needs no file.
+      void
+      set_parameter_text(const std::string &text)
+      {
+        parameter_text = text;
+      }
+
     private:
       class Run;
 
@@ -61,6 +78,9 @@ namespace cellfront
       front::CellPopulation<dim>    cell_population;
       coupling::CouplingParameters  coupling_parameters;
       adhesion::AdhesionParameters  adhesion_parameters;
+      CheckpointParameters          checkpoint;
+      std::string                   resume_folder;
+      std::string                   parameter_text;
 
       using ParsedFunction = dealii::ParameterAcceptorProxy<
         dealii::Functions::ParsedFunction<dim>>;

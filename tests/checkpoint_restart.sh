@@ -1,0 +1,135 @@
+#!/usr/bin/env bash
+# Checkpoint and restart (checkpoint/step interval, cellfront --resume): a
+# short, coarse detachment scene with a checkpoint every 4 steps runs once
+# uninterrupted; then again, killed with SIGKILL at a random step after the
+# first checkpoint exists, and resumed. The resumed run must print the same
+# report (bonds, ruptures, t_c) and a final state (velocity and pressure
+# norms, marker sums) equal to 1e-10 relative, and leave the same cells.csv
+# (no missing or repeated row). The same on two ranks, resumed on two; and
+# the two-rank checkpoint resumed on one rank (another partition: equal to
+# the solver tolerance, 1e-6 here).
+#   checkpoint_restart.sh CELLFRONT SOURCE_DIR
+set -euo pipefail
+exe=$1
+src=$2
+work=$(mktemp -d)
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill -9 "$p" 2> /dev/null || true; done
+  rm -rf "$work"
+}
+trap cleanup EXIT
+mpi=(mpirun --allow-run-as-root --oversubscribe)
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+steps=40
+prm() { # output-dir
+  cat <<PRM
+include $src/prm/detachment.prm
+subsection units
+  set shear rate = 20000
+end
+subsection mesh adaptation
+  set maximum level = 3
+end
+subsection cells
+  set number of markers = 128
+end
+subsection simulation control
+  set time step             = 5e-6
+  set end time              = 0.2e-3
+  set stop after detachment = 0.02e-3
+  set output interval       = 10
+  set progress interval     = 1
+  set verbosity             = normal
+  set output directory      = $1
+end
+subsection checkpoint
+  set step interval     = 4
+  set print final state = true
+end
+PRM
+}
+# What the comparison looks at: the report, without the wall-clock lines.
+report() { grep -E "^(cell|detached|not detached|membrane energy|final)" "$1" | grep -v "at the start" || true; }
+fail=0
+compare() { # label reference-output output tolerance
+  local a b
+  a=$(report "$2")
+  b=$(report "$3")
+  if [ -z "$a" ]; then echo "FAILED ($1): no report in $2"; fail=1; return; fi
+  # Word by word: numbers within the tolerance, everything else identical.
+  if ! paste -d'\n' <(tr ' ,' '\n\n' <<< "$a") <(tr ' ,' '\n\n' <<< "$b") \
+    | awk -v tol="$4" -v label="$1" '
+      NR % 2 == 1 { x = $0; next }
+      {
+        y = $0
+        if (x == y) next
+        if (x ~ /^-?[0-9.]+([eE][-+]?[0-9]+)?$/ && y ~ /^-?[0-9.]+([eE][-+]?[0-9]+)?$/) {
+          d = x - y; if (d < 0) d = -d
+          s = x < 0 ? -x : x
+          if (d <= tol * s) { if (s > 0 && d / s > worst) worst = d / s; next }
+        }
+        print "FAILED (" label "): \"" x "\" and \"" y "\" differ"; bad = 1
+      }
+      END { printf "%s: largest relative difference %.3g\n", label, worst; exit bad }'; then
+    fail=1
+  fi
+}
+# Start a run in the background, kill it with SIGKILL once a checkpoint
+# exists and `extra` more steps have been written to cells.csv.
+kill_after_checkpoint() { # output-dir extra command...
+  local out=$1 extra=$2
+  shift 2
+  "$@" > "$out.log" 2>&1 &
+  local pid=$!
+  pids+=("$pid")
+  until [ -f "$out/checkpoint/state.bin" ]; do
+    kill -0 "$pid" 2> /dev/null || { echo "FAILED: $out ended before its first checkpoint"; fail=1; return; }
+    sleep 0.05
+  done
+  local rows0 rows
+  rows0=$(wc -l < "$out/cells.csv")
+  while rows=$(wc -l < "$out/cells.csv"); [ $((rows - rows0)) -lt "$extra" ]; do
+    kill -0 "$pid" 2> /dev/null || { echo "FAILED: $out ended before it was killed"; fail=1; return; }
+    sleep 0.02
+  done
+  # The program itself (and, under mpirun, its ranks), by process id.
+  local victims
+  victims=$(pgrep -P "$pid" || true)
+  kill -9 "$pid" $victims 2> /dev/null || true
+  wait "$pid" 2> /dev/null || true
+  echo "$out: killed after step $((rows - 3)) (a checkpoint existed at step $(sed -n 's/^step //p' "$out/checkpoint/info.txt"))"
+}
+
+cd "$work"
+# One rank.
+prm "$work/A" > A.prm
+prm "$work/B" > B.prm
+"$exe" A.prm > A.out 2>&1
+kill_after_checkpoint "$work/B" $((1 + RANDOM % 12)) "$exe" B.prm
+"$exe" --resume "$work/B/checkpoint" > B.out 2>&1 || { echo "FAILED: resume"; cat B.out; fail=1; }
+grep "^resumed" B.out || true
+compare "1 rank, resumed on 1" A.out B.out 1e-10
+cmp -s "$work/A/cells.csv" "$work/B/cells.csv" \
+  && echo "cells.csv of the resumed run identical" \
+  || { echo "FAILED: cells.csv differs"; diff "$work/A/cells.csv" "$work/B/cells.csv" | head; fail=1; }
+
+# Two ranks, resumed on two and on one.
+prm "$work/A2" > A2.prm
+prm "$work/B2" > B2.prm
+prm "$work/C1" > C1.prm
+"${mpi[@]}" -np 2 "$exe" A2.prm > A2.out 2>&1
+kill_after_checkpoint "$work/B2" $((1 + RANDOM % 12)) "${mpi[@]}" -np 2 "$exe" B2.prm
+cp -r "$work/B2" "$work/C1"
+"${mpi[@]}" -np 2 "$exe" --resume "$work/B2/checkpoint" > B2.out 2>&1 || { echo "FAILED: resume on 2"; cat B2.out; fail=1; }
+compare "2 ranks, resumed on 2" A2.out B2.out 1e-10
+cmp -s "$work/A2/cells.csv" "$work/B2/cells.csv" \
+  && echo "cells.csv of the resumed 2-rank run identical" \
+  || { echo "FAILED: 2-rank cells.csv differs"; fail=1; }
+"$exe" --resume "$work/C1/checkpoint" C1.prm > C1.out 2>&1 || { echo "FAILED: resume on 1"; cat C1.out; fail=1; }
+compare "2 ranks, resumed on 1" A2.out C1.out 1e-6
+
+echo "--- uninterrupted run (1 rank):"
+report A.out
+[ $fail = 0 ] && echo "checkpoint checks: OK"
+exit $fail
