@@ -86,6 +86,19 @@ cellfront_script_test(capsule_shear.area_conservation area_conservation.sh
 cellfront_script_test(detachment.shear_threshold detachment_shear.sh
   cellfront "detachment checks: OK")
 
+# Checkpoint and restart: killed with SIGKILL at a random step after a
+# checkpoint and resumed, a run ends as the uninterrupted one (t_c, final
+# norms, cells.csv), on one rank and on two; a two-rank checkpoint resumed
+# on one rank ends within the solver tolerance.
+cellfront_script_test(checkpoint.restart checkpoint_restart.sh
+  cellfront "checkpoint checks: OK")
+
+# After a failure that cannot be retried (a step ten times the membrane's
+# stability limit, no retries) the last good state is the last accepted
+# step: flow and fronts written, finite, not blown up.
+cellfront_script_test(failure.last_good_state last_good_state.sh
+  cellfront "last good checks: OK")
+
 # The boundary-integral reference solver: exact limits (self-test), and its
 # Hookean capsules at G = 0.125 and 0.4 against Breyiannis & Pozrikidis
 # (2000) within the digitization error.

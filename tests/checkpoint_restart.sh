@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Checkpoint and restart (checkpoint/step interval, cellfront --resume): a
-# short, coarse detachment scene with a checkpoint every 4 steps runs once
+# short, coarse detachment scene (10 times the default shear, half the
+# microvilli: detached at t_c = 0.23 ms, 51 steps) with a checkpoint every 4
+# steps runs once
 # uninterrupted; then again, killed with SIGKILL at a random step after the
 # first checkpoint exists, and resumed. The resumed run must print the same
 # report (bonds, ruptures, t_c) and a final state (velocity and pressure
@@ -10,7 +12,7 @@
 # the solver tolerance, 1e-6 here).
 #   checkpoint_restart.sh CELLFRONT SOURCE_DIR
 set -euo pipefail
-exe=$1
+exe=$(realpath "$1")
 src=$2
 work=$(mktemp -d)
 pids=()
@@ -21,7 +23,7 @@ cleanup() {
 trap cleanup EXIT
 mpi=(mpirun --allow-run-as-root --oversubscribe)
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-steps=40
+
 prm() { # output-dir
   cat <<PRM
 include $src/prm/detachment.prm
@@ -34,9 +36,12 @@ end
 subsection cells
   set number of markers = 128
 end
+subsection adhesion
+  set number of microvilli = 30
+end
 subsection simulation control
   set time step             = 5e-6
-  set end time              = 0.2e-3
+  set end time              = 0.3e-3
   set stop after detachment = 0.02e-3
   set output interval       = 10
   set progress interval     = 1
@@ -106,7 +111,7 @@ cd "$work"
 prm "$work/A" > A.prm
 prm "$work/B" > B.prm
 "$exe" A.prm > A.out 2>&1
-kill_after_checkpoint "$work/B" $((1 + RANDOM % 12)) "$exe" B.prm
+kill_after_checkpoint "$work/B" $((1 + RANDOM % 36)) "$exe" B.prm
 "$exe" --resume "$work/B/checkpoint" > B.out 2>&1 || { echo "FAILED: resume"; cat B.out; fail=1; }
 grep "^resumed" B.out || true
 compare "1 rank, resumed on 1" A.out B.out 1e-10
@@ -119,7 +124,7 @@ prm "$work/A2" > A2.prm
 prm "$work/B2" > B2.prm
 prm "$work/C1" > C1.prm
 "${mpi[@]}" -np 2 "$exe" A2.prm > A2.out 2>&1
-kill_after_checkpoint "$work/B2" $((1 + RANDOM % 12)) "${mpi[@]}" -np 2 "$exe" B2.prm
+kill_after_checkpoint "$work/B2" $((1 + RANDOM % 36)) "${mpi[@]}" -np 2 "$exe" B2.prm
 cp -r "$work/B2" "$work/C1"
 "${mpi[@]}" -np 2 "$exe" --resume "$work/B2/checkpoint" > B2.out 2>&1 || { echo "FAILED: resume on 2"; cat B2.out; fail=1; }
 compare "2 ranks, resumed on 2" A2.out B2.out 1e-10

@@ -367,11 +367,25 @@ namespace cellfront
                     // The state before the failed step: the last that
                     // passed the checks.
                     write_output(/*last_good=*/true);
+                    typename flow::NavierStokesProjection<dim>::VectorType u(
+                      solver->velocity().locally_owned_elements(),
+                      scene.mpi_communicator);
+                    u = solver->velocity();
+                    std::ostringstream u_max;
+                    u_max << u.linfty_norm() * scene.units.velocity_scale
+                          << (scene.units.physical() ? " um/s" : "");
                     throw std::runtime_error(
-                      reason + "\nThe last good state (t = "
-                      + std::to_string(solver->time()) + ") was written to "
+                      reason + "\nThe last good state (step "
+                      + std::to_string(clock.steps())
+                      + ", t = " + std::to_string(solver->time())
+                      + ", max |u_i| = " + u_max.str() + ") was written to "
                       + scene.control.output_directory + "/"
-                      + scene.control.output_name + "-last-good.");
+                      + scene.control.output_name + "-last-good"
+                      + (fronts ? " (flow) and membrane-last-good.csv, "
+                                  "fronts-last-good.vtp, fronts-last-good.h5 "
+                                  "(fronts)" :
+                                  "")
+                      + ".");
                   }
               }
           clock.accept();
@@ -889,6 +903,14 @@ namespace cellfront
     void
     Scene<dim>::Run::print_final_state() const
     {
+      // Norms of the owned values (a ghosted vector has none of its own).
+      const auto norm = [this](const auto &ghosted) {
+        typename flow::NavierStokesProjection<dim>::VectorType owned(
+          ghosted.locally_owned_elements(),
+          scene.mpi_communicator);
+        owned = ghosted;
+        return owned.l2_norm();
+      };
       char line[256];
       std::snprintf(line,
                     sizeof(line),
@@ -896,8 +918,8 @@ namespace cellfront
                     "%.17g\n",
                     clock.steps(),
                     solver->time(),
-                    solver->velocity().l2_norm(),
-                    solver->pressure().l2_norm());
+                    norm(solver->velocity()),
+                    norm(solver->pressure()));
       scene.pcout << line;
       if (fronts)
         {
