@@ -855,8 +855,12 @@ namespace cellfront
       // and with it the round-off of every sum over cells, depended on the
       // mesh before: a resumed run differed from the uninterrupted one by
       // 1e-11 after eight steps. From the coarse mesh, both have the same.
-      while (triangulation.n_global_levels() > 1)
+      for (unsigned int pass = 0; triangulation.n_global_levels() > 1; ++pass)
         {
+          AssertThrow(pass < 64,
+                      ExcMessage("cannot coarsen the mesh back to the coarse "
+                                 "mesh to load the checkpoint "
+                                 + folder + "."));
           for (const auto &cell : triangulation.active_cell_iterators())
             if (cell->is_locally_owned())
               {

@@ -78,12 +78,21 @@ namespace cellfront
     }
 
     /// Read or write the clock: time, last step, counts (checkpoints:
-    /// cellfront/core/archive.h). The parameters are the scene's.
+    /// cellfront/core/archive.h). The end time and the planned steps are
+    /// the scene's, so that a run resumed with a later end time goes on to
+    /// it; a constant step keeps the scene's length too, unless a retry had
+    /// shortened it.
     template <class Archive>
     void
     serialize(Archive &ar)
     {
-      ar(t, dt, fixed_step, n_planned, n_accepted, n_retries);
+      double last = dt, fixed = fixed_step;
+      ar(t, last, fixed, n_accepted, n_retries);
+      if (!Archive::is_loading || is_automatic || n_retries > 0)
+        {
+          dt         = last;
+          fixed_step = fixed;
+        }
     }
 
   private:
