@@ -9,7 +9,8 @@
 # norms, marker sums) equal to 1e-10 relative, and leave the same cells.csv
 # (no missing or repeated row). The same on two ranks, resumed on two; and
 # the two-rank checkpoint resumed on one rank (another partition: equal to
-# the solver tolerance, 1e-6 here).
+# the solver tolerance, 1e-6 here), from the checkpoint before the last (as
+# after a kill between the renames of a checkpoint).
 #   checkpoint_restart.sh CELLFRONT SOURCE_DIR
 set -euo pipefail
 exe=$(realpath "$1")
@@ -124,15 +125,21 @@ prm "$work/A2" > A2.prm
 prm "$work/B2" > B2.prm
 prm "$work/C1" > C1.prm
 "${mpi[@]}" -np 2 "$exe" A2.prm > A2.out 2>&1
-kill_after_checkpoint "$work/B2" $((1 + RANDOM % 36)) "${mpi[@]}" -np 2 "$exe" B2.prm
+kill_after_checkpoint "$work/B2" $((5 + RANDOM % 32)) "${mpi[@]}" -np 2 "$exe" B2.prm
 cp -r "$work/B2" "$work/C1"
+# As if killed between the two renames of a checkpoint: checkpoint/ gone,
+# the new one still in checkpoint.tmp/; --resume takes checkpoint.previous/.
+mv "$work/C1/checkpoint" "$work/C1/checkpoint.tmp"
 "${mpi[@]}" -np 2 "$exe" --resume "$work/B2/checkpoint" > B2.out 2>&1 || { echo "FAILED: resume on 2"; cat B2.out; fail=1; }
 compare "2 ranks, resumed on 2" A2.out B2.out 1e-10
 cmp -s "$work/A2/cells.csv" "$work/B2/cells.csv" \
   && echo "cells.csv of the resumed 2-rank run identical" \
   || { echo "FAILED: 2-rank cells.csv differs"; fail=1; }
 "$exe" --resume "$work/C1/checkpoint" C1.prm > C1.out 2>&1 || { echo "FAILED: resume on 1"; cat C1.out; fail=1; }
+grep "^resumed" C1.out || true
 compare "2 ranks, resumed on 1" A2.out C1.out 1e-6
+# For scale: the uninterrupted runs on one and on two ranks.
+compare "1 rank and 2 ranks, uninterrupted" A.out A2.out 1e-6
 
 echo "--- uninterrupted run (1 rank):"
 report A.out
