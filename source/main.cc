@@ -47,7 +47,8 @@ main(int argc, char **argv)
       if (args.empty())
         args.push_back(resume + "/parameters.prm");
     }
-  if (args.size() != 1 || args[0] == "--help" || args[0] == "-h")
+  if (args.size() != 1 || args[0] == "--help" || args[0] == "-h"
+      || args[0] == "--resume")
     {
       if (root)
         print_usage();
