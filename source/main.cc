@@ -52,7 +52,7 @@ main(int argc, char **argv)
     {
       if (root)
         print_usage();
-      return args.size() == 1 ? 0 : 1;
+      return args.size() == 1 && args[0] != "--resume" ? 0 : 1;
     }
 
   try
