@@ -42,13 +42,17 @@ namespace cellfront
     template <int dim>
     CellDiagnostics<dim>::CellDiagnostics(const std::string &directory,
                                           const Units       &units,
-                                          const MPI_Comm     comm)
+                                          const MPI_Comm     comm,
+                                          const bool         resume)
       : directory(directory + "/")
       , units(units)
       , comm(comm)
       , root(Utilities::MPI::this_mpi_process(comm) == 0)
     {
       const std::string file = this->directory + "cells.csv";
+      if (resume)
+        // resume() reopens cells.csv for appending.
+        return;
       if (root)
         {
           std::error_code error;
@@ -70,7 +74,8 @@ namespace cellfront
           << "], D [-], theta [rad], max_tension [" << T
           << "], bonded_microvilli, bonds, trailing_edge [" << L
           << "], leading_edge [" << L << "], contact_length [" << L
-          << "], max_bond_force [pN] (bond columns with adhesion only)\n";
+          << "], max_bond_force [pN] (bond columns with adhesion only; "
+             "the edges are empty when no microvillus is bonded)\n";
       csv << "time_k,time,cell,front,area,area_change,x_c,y_c,u_c,v_c,D,theta,"
              "max_tension,bonded_microvilli,bonds,trailing_edge,leading_edge,"
              "contact_length,max_bond_force\n";
@@ -123,11 +128,15 @@ namespace cellfront
             if (root && membrane && !adhesion.empty())
               {
                 const auto &a = adhesion[i];
-                csv << ',' << a.bonded << ',' << a.bonds << ','
-                    << a.trailing_edge * L << ',' << a.leading_edge * L << ','
-                    << (a.bonded > 0 ? (a.leading_edge - a.trailing_edge) * L :
-                                       0.)
-                    << ',' << a.max_force * 1e12;
+                csv << ',' << a.bonded << ',' << a.bonds << ',';
+                // Without a bonded microvillus there are no edges: the
+                // fields stay empty (a missing value, never a NaN).
+                if (a.bonded > 0)
+                  csv << a.trailing_edge * L << ',' << a.leading_edge * L << ','
+                      << (a.leading_edge - a.trailing_edge) * L;
+                else
+                  csv << ",,0";
+                csv << ',' << a.max_force * 1e12;
               }
             if (root)
               csv << '\n';
@@ -161,14 +170,21 @@ namespace cellfront
       const std::vector<front::Cell<dim>> &cells,
       const std::vector<double>           &tensions,
       const std::vector<Tensor<1, dim>>   &forces,
-      const MarkerProfiles<dim>           &extra)
+      const MarkerProfiles<dim>           &extra,
+      const bool                           last_good)
     {
       // Rank 0 writes; every rank learns whether it could.
       std::string failed_file, cause;
       if (root)
         try
           {
-            write_front_files(index, time, cells, tensions, forces, extra);
+            write_front_files(index,
+                              time,
+                              cells,
+                              tensions,
+                              forces,
+                              extra,
+                              last_good);
           }
         catch (const std::exception &e)
           {
@@ -189,7 +205,8 @@ namespace cellfront
       const std::vector<front::Cell<dim>> &cells,
       const std::vector<double>           &tensions,
       const std::vector<Tensor<1, dim>>   &forces,
-      const MarkerProfiles<dim>           &extra)
+      const MarkerProfiles<dim>           &extra,
+      const bool                           last_good)
     {
       // Throws "FILE\nCAUSE" when a file cannot be written.
       const auto check = [](const std::ofstream &out, const std::string &file) {
@@ -198,7 +215,8 @@ namespace cellfront
       };
       const double      L      = units.length_scale;
       const double      T      = units.stress_scale * units.length_scale;
-      const std::string number = Utilities::int_to_string(index, 5);
+      const std::string number = last_good ? std::string("last-good") :
+                                             Utilities::int_to_string(index, 5);
       const double      t_out
         = units.physical() ? time * units.time_scale * 1e3 : time;
 
@@ -263,11 +281,13 @@ namespace cellfront
 
       // Marker coordinates in HDF5.
       {
-        const std::string file_name = directory + "fronts.h5";
+        const std::string file_name
+          = directory + (last_good ? "fronts-last-good.h5" : "fronts.h5");
         try
           {
             HDF5::File file(file_name,
-                            index == 0 || !std::filesystem::exists(file_name) ?
+                            last_good || index == 0
+                                || !std::filesystem::exists(file_name) ?
                               HDF5::File::FileAccessMode::create :
                               HDF5::File::FileAccessMode::open);
             auto       group = file.create_group("output_" + number);
@@ -329,13 +349,55 @@ namespace cellfront
         out << "</DataArray>\n</Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n";
         out.close();
         check(out, directory + name);
-        pvd_records.emplace_back(t_out, name);
-        std::ofstream pvd(directory + "fronts.pvd");
-        check(pvd, directory + "fronts.pvd");
-        DataOutBase::write_pvd_record(pvd, pvd_records);
-        pvd.close();
-        check(pvd, directory + "fronts.pvd");
+        if (!last_good)
+          {
+            pvd_records.emplace_back(t_out, name);
+            std::ofstream pvd(directory + "fronts.pvd");
+            check(pvd, directory + "fronts.pvd");
+            DataOutBase::write_pvd_record(pvd, pvd_records);
+            pvd.close();
+            check(pvd, directory + "fronts.pvd");
+          }
       }
+    }
+
+
+
+    template <int dim>
+    void
+    CellDiagnostics<dim>::resume(const unsigned int next_output)
+    {
+      if (!root)
+        return;
+      const std::string csv_name = directory + "cells.csv";
+      AssertThrow(std::filesystem::exists(csv_name)
+                    && std::filesystem::file_size(csv_name) >= csv_bytes,
+                  ExcMessage("resuming needs " + csv_name
+                             + " as the run had "
+                               "written it up to the checkpoint (at least "
+                             + std::to_string(csv_bytes) + " bytes)."));
+      // The rows after the checkpoint are written again.
+      std::filesystem::resize_file(csv_name, csv_bytes);
+      csv.open(csv_name, std::ios::out | std::ios::app | std::ios::ate);
+      AssertThrow(csv, ExcMessage("cannot append to " + csv_name + "."));
+
+      const std::string h5_name = directory + "fronts.h5";
+      if (std::filesystem::exists(h5_name))
+        {
+          const hid_t file
+            = H5Fopen(h5_name.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+          AssertThrow(file >= 0,
+                      ExcMessage("cannot open " + h5_name + " to resume."));
+          for (unsigned int k = next_output;; ++k)
+            {
+              const std::string group
+                = "output_" + Utilities::int_to_string(k, 5);
+              if (H5Lexists(file, group.c_str(), H5P_DEFAULT) <= 0)
+                break;
+              H5Ldelete(file, group.c_str(), H5P_DEFAULT);
+            }
+          H5Fclose(file);
+        }
     }
 
     template struct FrontMeasures<2>;

@@ -1307,7 +1307,7 @@ namespace cellfront
 
     template <int dim>
     void
-    NavierStokesProjection<dim>::prepare_for_mesh_change()
+    NavierStokesProjection<dim>::create_transfers()
     {
       velocity_transfer = std::make_unique<
         parallel::distributed::SolutionTransfer<dim, VectorType>>(
@@ -1315,6 +1315,52 @@ namespace cellfront
       pressure_transfer = std::make_unique<
         parallel::distributed::SolutionTransfer<dim, VectorType>>(
         pressure_dofs);
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::receive_history(const bool deserializing)
+    {
+      VectorType                u0(velocity_owned, mpi_communicator), u1(u0);
+      std::vector<VectorType *> velocities = {&u0, &u1};
+      VectorType p0(pressure_owned, mpi_communicator), p1(p0), p2(p0);
+      std::vector<VectorType *> pressures = {&p0, &p1, &p2};
+      if (deserializing)
+        {
+          // The values as saved: no constraints are applied (they held when
+          // the vectors were saved, and redistributing could change the
+          // last bit of a constrained value).
+          velocity_transfer->deserialize(velocities);
+          pressure_transfer->deserialize(pressures);
+        }
+      else
+        {
+          velocity_transfer->interpolate(velocities);
+          pressure_transfer->interpolate(pressures);
+          velocity_constraints.distribute(u0);
+          velocity_constraints.distribute(u1);
+          pressure_constraints.distribute(p0);
+          increment_constraints.distribute(p1);
+          increment_constraints.distribute(p2);
+        }
+      velocity_n    = u0;
+      velocity_nm1  = u1;
+      pressure_n    = p0;
+      increment_n   = p1;
+      increment_nm1 = p2;
+      velocity_transfer.reset();
+      pressure_transfer.reset();
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::prepare_for_mesh_change()
+    {
+      create_transfers();
       velocity_transfer->prepare_for_coarsening_and_refinement(
         std::vector<const VectorType *>{&velocity_n, &velocity_nm1});
       pressure_transfer->prepare_for_coarsening_and_refinement(
@@ -1330,25 +1376,35 @@ namespace cellfront
     NavierStokesProjection<dim>::finish_mesh_change()
     {
       setup_dofs();
-      VectorType                u0(velocity_owned, mpi_communicator), u1(u0);
-      std::vector<VectorType *> velocities = {&u0, &u1};
-      velocity_transfer->interpolate(velocities);
-      velocity_constraints.distribute(u0);
-      velocity_constraints.distribute(u1);
-      velocity_n   = u0;
-      velocity_nm1 = u1;
+      receive_history(false);
+    }
 
-      VectorType p0(pressure_owned, mpi_communicator), p1(p0), p2(p0);
-      std::vector<VectorType *> pressures = {&p0, &p1, &p2};
-      pressure_transfer->interpolate(pressures);
-      pressure_constraints.distribute(p0);
-      increment_constraints.distribute(p1);
-      increment_constraints.distribute(p2);
-      pressure_n    = p0;
-      increment_n   = p1;
-      increment_nm1 = p2;
-      velocity_transfer.reset();
-      pressure_transfer.reset();
+
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::prepare_for_serialization()
+    {
+      create_transfers();
+      velocity_transfer->prepare_for_serialization(
+        std::vector<const VectorType *>{&velocity_n, &velocity_nm1});
+      pressure_transfer->prepare_for_serialization(
+        std::vector<const VectorType *>{&pressure_n,
+                                        &increment_n,
+                                        &increment_nm1});
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::deserialize()
+    {
+      // The constraints take the Dirichlet values at the restored time.
+      setup_dofs();
+      create_transfers();
+      receive_history(true);
+      momentum_matrix_valid = false;
     }
 
 

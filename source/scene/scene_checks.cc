@@ -466,12 +466,13 @@ namespace cellfront
                 fs::remove(probe, error);
               }
             // The files this program writes (README.md, "Output
-            // directory"), and no others.
-            if (problem.empty())
+            // directory"), and no others; a resumed run appends to them.
+            if (problem.empty() && resume_folder.empty())
               {
                 const std::regex fronts(
-                  "cells\\.csv|membrane-[0-9]+\\.csv|fronts\\.h5|fronts\\.pvd|"
-                  "fronts-[0-9]+\\.vtp");
+                  "cells\\.csv|membrane-([0-9]+|last-good)\\.csv|"
+                  "fronts(-last-good)?\\.h5|fronts\\.pvd|"
+                  "fronts-([0-9]+|last-good)\\.vtp");
                 const std::regex flow(
                   "(-cycle[0-9]+)?(-last-good)?"
                   "(_[0-9]+(\\.[0-9]+)?\\.(vtu|pvtu)|\\.pvd)");
