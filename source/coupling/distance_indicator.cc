@@ -54,6 +54,7 @@ namespace cellfront
     {
       cells = &c;
       cache.clear();
+      grids.clear();
     }
 
 
@@ -89,35 +90,51 @@ namespace cellfront
     {
       cytoplasm.assign(points.size(), 0.);
       nucleus.assign(points.size(), 0.);
+      if (grids.empty())
+        {
+          // Bins of about the smoothing width (or two segments, if wider):
+          // a point near the front then looks at a few bins.
+          const auto grid = [this](const front::Front<dim> &f) {
+            const double segment
+              = std::sqrt(f.reference_area() * M_PI) * 2. / f.n_markers();
+            return std::make_unique<front::SegmentGrid>(f.positions(),
+                                                        std::max(eps,
+                                                                 2. * segment));
+          };
+          for (const auto &c : *cells)
+            grids.push_back(
+              {grid(c.membrane), c.nucleus ? grid(*c.nucleus) : nullptr});
+        }
       const Point<dim> centre   = cell->center();
       const double     half_box = 0.5 * cell->diameter();
-      const auto       add
-        = [&](const front::Front<dim> &f, std::vector<double> &values) {
-            // Skip cells whose box misses the front's box widened by eps.
-            const auto box = f.bounding_box();
-            for (unsigned int d = 0; d < dim; ++d)
-              if (centre[d] + half_box < box.first[d] - eps
-                  || centre[d] - half_box > box.second[d] + eps)
-                return;
-            const double d_centre = f.signed_distance(centre);
-            if (std::abs(d_centre) > eps + half_box)
-              {
-                // The whole cell lies on one side, beyond the smoothing.
-                if (d_centre < 0)
-                  std::fill(values.begin(), values.end(), 1.);
-                return;
-              }
-            for (unsigned int q = 0; q < points.size(); ++q)
-              values[q]
-                = std::min(1.,
-                           values[q]
-                             + heaviside(-f.signed_distance(points[q]), eps));
-          };
-      for (const auto &c : *cells)
+      const auto       add      = [&](const front::Front<dim>  &f,
+                           const front::SegmentGrid &grid,
+                           std::vector<double>      &values) {
+        // Skip cells whose box misses the front's box widened by eps.
+        const auto box = f.bounding_box();
+        for (unsigned int d = 0; d < dim; ++d)
+          if (centre[d] + half_box < box.first[d] - eps
+              || centre[d] - half_box > box.second[d] + eps)
+            return;
+        const double d_centre = grid.signed_distance(centre, eps + half_box);
+        if (std::abs(d_centre) > eps + half_box)
+          {
+            // The whole cell lies on one side, beyond the smoothing.
+            if (d_centre < 0)
+              std::fill(values.begin(), values.end(), 1.);
+            return;
+          }
+        for (unsigned int q = 0; q < points.size(); ++q)
+          values[q] = std::min(
+            1.,
+            values[q] + heaviside(-grid.signed_distance(points[q], eps), eps));
+      };
+      for (unsigned int i = 0; i < cells->size(); ++i)
         {
-          add(c.membrane, cytoplasm);
+          const auto &c = (*cells)[i];
+          add(c.membrane, *grids[i].membrane, cytoplasm);
           if (c.nucleus)
-            add(*c.nucleus, nucleus);
+            add(*c.nucleus, *grids[i].nucleus, nucleus);
         }
     }
 

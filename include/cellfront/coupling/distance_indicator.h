@@ -1,6 +1,10 @@
 #pragma once
 
 #include <cellfront/coupling/indicator.h>
+#include <cellfront/front/segment_grid.h>
+
+#include <memory>
+#include <vector>
 
 #include <boost/signals2/connection.hpp>
 
@@ -16,9 +20,11 @@ namespace cellfront
      *
      * The material model asks for the same quadrature points several times a
      * step (momentum and pressure assembly), and the distance costs
-     * O(markers) per point: values are computed once per mesh cell and
-     * step, and a cell whose centre lies farther than eps + half its
-     * diameter from a front takes the centre's side for all its points.
+     * O(markers) per point if done naively: values are computed once per
+     * mesh cell and step, a cell whose centre lies farther than eps + half
+     * its diameter from a front takes the centre's side for all its points,
+     * and the distances come from the front's segments sorted into bins
+     * (front::SegmentGrid: O(1) per point).
      */
     template <int dim>
     class DistanceIndicator : public Indicator<dim>
@@ -56,7 +62,14 @@ namespace cellfront
       const double                         eps;
       const std::vector<front::Cell<dim>> *cells = nullptr;
       mutable std::vector<CachedCell>      cache;
-      boost::signals2::connection          mesh_changed;
+      /// Per cell of the scene: its membrane's and (if any) its nucleus'
+      /// segments in bins, built at the first evaluation after update().
+      struct Grids
+      {
+        std::unique_ptr<front::SegmentGrid> membrane, nucleus;
+      };
+      mutable std::vector<Grids>  grids;
+      boost::signals2::connection mesh_changed;
     };
   } // namespace coupling
 } // namespace cellfront
