@@ -53,6 +53,7 @@
 #include <string>
 #include <vector>
 
+#include "flow_setup.h"
 #include "tests.h"
 
 using namespace dealii;
@@ -97,22 +98,11 @@ end
     return ok;
   }
 
-  struct Setup
+  struct Setup : cellfront_tests::FlowSetup
   {
-    Units                       units;
-    ChannelMesh<2>              mesh;
-    flow::MaterialModel<2>      material;
-    flow::BoundaryConditions<2> boundary_conditions;
-    flow::FlowParameters        flow_parameters;
-
     Setup()
-    {
-      std::istringstream text(parameters);
-      ParameterAcceptor::initialize(text);
-      units.set_reference_viscosity(material.reference_viscosity());
-      material.initialize(units);
-      boundary_conditions.initialize(units, mesh.height(units));
-    }
+      : FlowSetup(parameters)
+    {}
   };
 
   struct Balance

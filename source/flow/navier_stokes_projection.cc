@@ -344,6 +344,77 @@ namespace cellfront
           for (unsigned int j = i + 1; j < n; ++j)
             cell_matrix(i, j) = cell_matrix(j, i);
       }
+
+      /// Which viscosity the do-nothing face terms take.
+      enum class FaceViscosity
+      {
+        background,               // the constant (plasma) one
+        material,                 // the material's at the face points
+        material_minus_background // the correction of the former by the latter
+      };
+
+      // Do-nothing sides: the symmetric-gradient form's natural condition is
+      // the full traction; subtracting mu (grad u)^T n leaves
+      // (mu grad u - p I) n = 0. Adds -mu psi_i d_{c_i} psi_j n_{c_j} on the
+      // cell's faces on those sides to its matrix.
+      template <int dim>
+      void
+      add_do_nothing_terms(
+        const typename DoFHandler<dim>::active_cell_iterator &cell,
+        const std::vector<types::boundary_id>                &sides,
+        const MaterialModel<dim>                             &material,
+        const double                                          time,
+        const FaceViscosity                                   viscosity,
+        FEFaceValues<dim>                                    &fe_face_values,
+        FullMatrix<double>                                   &cell_matrix)
+      {
+        if (sides.empty() || !cell->at_boundary())
+          return;
+        const FiniteElement<dim> &fe    = fe_face_values.get_fe();
+        const unsigned int        n     = fe.n_dofs_per_cell();
+        const unsigned int        n_q   = fe_face_values.n_quadrature_points;
+        const double              mu_bg = material.constant_viscosity();
+        std::vector<double>       rho_f, mu_f;
+        for (const auto f : cell->face_indices())
+          if (cell->face(f)->at_boundary()
+              && std::find(sides.begin(),
+                           sides.end(),
+                           cell->face(f)->boundary_id())
+                   != sides.end())
+            {
+              fe_face_values.reinit(cell, f);
+              if (viscosity == FaceViscosity::background)
+                mu_f.assign(n_q, mu_bg);
+              else
+                {
+                  material.value_list(cell,
+                                      fe_face_values.get_quadrature_points(),
+                                      time,
+                                      rho_f,
+                                      mu_f);
+                  if (viscosity == FaceViscosity::material_minus_background)
+                    for (double &m : mu_f)
+                      m -= mu_bg;
+                }
+              for (unsigned int q = 0; q < n_q; ++q)
+                {
+                  const Tensor<1, dim> normal = fe_face_values.normal_vector(q);
+                  const double         w      = mu_f[q] * fe_face_values.JxW(q);
+                  for (unsigned int i = 0; i < n; ++i)
+                    {
+                      const double psi_i = fe_face_values.shape_value(i, q);
+                      if (psi_i == 0.)
+                        continue;
+                      const unsigned int ci
+                        = fe.system_to_component_index(i).first;
+                      for (unsigned int j = 0; j < n; ++j)
+                        cell_matrix(i, j)
+                          -= w * psi_i * fe_face_values.shape_grad(j, q)[ci]
+                             * normal[fe.system_to_component_index(j).first];
+                    }
+                }
+            }
+      }
     } // namespace
 
 
@@ -375,6 +446,12 @@ namespace cellfront
                                            * mass_coefficient);
       FullMatrix<double>          cell_matrix(n, n);
       std::vector<types::global_dof_index> indices(n);
+      FEFaceValues<dim>                    fe_face_values(fe_velocity,
+                                       QGauss<dim - 1>(fe_velocity.degree + 1),
+                                       update_values | update_gradients
+                                         | update_quadrature_points
+                                         | update_normal_vectors
+                                         | update_JxW_values);
 
       for (const auto &cell : velocity_dofs.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -388,7 +465,13 @@ namespace cellfront
                                  psi,
                                  grad_psi,
                                  cell_matrix);
-            add_do_nothing_terms(cell, time, true, cell_matrix);
+            add_do_nothing_terms(cell,
+                                 do_nothing_sides,
+                                 material,
+                                 time,
+                                 FaceViscosity::background,
+                                 fe_face_values,
+                                 cell_matrix);
             cell->get_dof_indices(indices);
             velocity_constraints.distribute_local_to_global(
               cell_matrix,
@@ -399,71 +482,6 @@ namespace cellfront
       momentum_background_valid = true;
       momentum_background_mass  = mass_coefficient;
       ++n_background_assemblies;
-    }
-
-
-
-    template <int dim>
-    void
-    NavierStokesProjection<dim>::add_do_nothing_terms(
-      const typename DoFHandler<dim>::active_cell_iterator &cell,
-      const double                                          time,
-      const bool                                            background,
-      FullMatrix<double>                                   &cell_matrix) const
-    {
-      // Do-nothing sides: the symmetric-gradient form's natural condition is
-      // the full traction; subtracting mu (grad u)^T n leaves
-      // (mu grad u - p I) n = 0. With `background`, mu is the background
-      // viscosity; otherwise the material's.
-      if (do_nothing_sides.empty() || !cell->at_boundary())
-        return;
-      const QGauss<dim - 1> face_quadrature(fe_velocity.degree + 1);
-      std::unique_ptr<FEFaceValues<dim>> fe_face_values;
-      std::vector<double>                rho_f, mu_f;
-      const unsigned int                 n = fe_velocity.n_dofs_per_cell();
-      for (const auto f : cell->face_indices())
-        if (cell->face(f)->at_boundary()
-            && std::find(do_nothing_sides.begin(),
-                         do_nothing_sides.end(),
-                         cell->face(f)->boundary_id())
-                 != do_nothing_sides.end())
-          {
-            if (!fe_face_values)
-              fe_face_values = std::make_unique<FEFaceValues<dim>>(
-                fe_velocity,
-                face_quadrature,
-                update_values | update_gradients | update_quadrature_points
-                  | update_normal_vectors | update_JxW_values);
-            fe_face_values->reinit(cell, f);
-            if (background)
-              mu_f.assign(face_quadrature.size(),
-                          material.constant_viscosity());
-            else
-              material.value_list(cell,
-                                  fe_face_values->get_quadrature_points(),
-                                  time,
-                                  rho_f,
-                                  mu_f);
-            for (unsigned int q = 0; q < face_quadrature.size(); ++q)
-              {
-                const Tensor<1, dim> normal = fe_face_values->normal_vector(q);
-                const double         w      = mu_f[q] * fe_face_values->JxW(q);
-                // (grad phi_j)^T n . phi_i = psi_i d_{c_i} psi_j n_{c_j}
-                for (unsigned int i = 0; i < n; ++i)
-                  {
-                    const unsigned int ci
-                      = fe_velocity.system_to_component_index(i).first;
-                    const double psi_i = fe_face_values->shape_value(i, q);
-                    if (psi_i == 0.)
-                      continue;
-                    for (unsigned int j = 0; j < n; ++j)
-                      cell_matrix(i, j)
-                        -= w * psi_i * fe_face_values->shape_grad(j, q)[ci]
-                           * normal[fe_velocity.system_to_component_index(j)
-                                      .first];
-                  }
-              }
-          }
     }
 
 
@@ -526,6 +544,12 @@ namespace cellfront
       const unsigned int                   n_q = quadrature.size();
       FullMatrix<double>                   cell_matrix(n, n);
       FullMatrix<double>                   correction_matrix(n, n);
+      FEFaceValues<dim>                    fe_face_values(fe_velocity,
+                                       QGauss<dim - 1>(fe_velocity.degree + 1),
+                                       update_values | update_gradients
+                                         | update_quadrature_points
+                                         | update_normal_vectors
+                                         | update_JxW_values);
       Vector<double>                       cell_rhs(n);
       std::vector<types::global_dof_index> indices(n);
 
@@ -667,7 +691,13 @@ namespace cellfront
                               += w * fe_values.shape_value(i, q)
                                  * (u_star[q] * fe_values.shape_grad(j, q));
                     }
-                add_do_nothing_terms(cell, time, false, cell_matrix);
+                add_do_nothing_terms(cell,
+                                     do_nothing_sides,
+                                     material,
+                                     time,
+                                     FaceViscosity::material,
+                                     fe_face_values,
+                                     cell_matrix);
               }
             if (correct)
               {
@@ -679,14 +709,13 @@ namespace cellfront
                                      psi,
                                      grad_psi,
                                      correction_matrix);
-                if (!do_nothing_sides.empty() && cell->at_boundary())
-                  {
-                    // mu - mu_background on the do-nothing faces.
-                    add_do_nothing_terms(cell, time, false, correction_matrix);
-                    FullMatrix<double> background_faces(n, n);
-                    add_do_nothing_terms(cell, time, true, background_faces);
-                    correction_matrix.add(-1., background_faces);
-                  }
+                add_do_nothing_terms(cell,
+                                     do_nothing_sides,
+                                     material,
+                                     time,
+                                     FaceViscosity::material_minus_background,
+                                     fe_face_values,
+                                     correction_matrix);
                 ++corrected_cells;
               }
 

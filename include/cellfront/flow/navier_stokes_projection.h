@@ -328,14 +328,6 @@ namespace cellfront
       void
       receive_history(const bool deserializing);
 
-      /// Add the do-nothing sides' face terms of a cell to its matrix, with
-      /// the background viscosity or the material's.
-      void
-      add_do_nothing_terms(
-        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-        const double                                                  time,
-        const bool                  background,
-        dealii::FullMatrix<double> &cell_matrix) const;
       /// The sides with a do-nothing condition (set by assemble_momentum()).
       std::vector<dealii::types::boundary_id> do_nothing_sides;
 
