@@ -1,5 +1,9 @@
 #include <cellfront/adhesion/cell_adhesion.h>
 
+#include <deal.II/base/symmetric_tensor.h>
+
+#include <algorithm>
+
 namespace cellfront
 {
   namespace adhesion
@@ -40,6 +44,22 @@ namespace cellfront
           if (cells[i].nucleus)
             offset += cells[i].nucleus->n_markers();
         }
+    }
+
+
+
+    template <int dim>
+    double
+    CellAdhesion<dim>::stiffest_bond(
+      const std::vector<front::Cell<dim>> &cells) const
+    {
+      double stiffest = 0;
+      for (unsigned int i = 0; i < microvilli.size(); ++i)
+        for (const auto &spring : springs(cells, i))
+          stiffest = std::max(stiffest,
+                              eigenvalues(
+                                SymmetricTensor<2, dim>(spring.stiffness))[0]);
+      return stiffest;
     }
 
 

@@ -4,6 +4,7 @@
 #include <cellfront/front/front.h>
 
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/symmetric_tensor.h>
 
 #include <cmath>
 #include <limits>
@@ -285,6 +286,53 @@ namespace cellfront
                                         * units.length_scale * 1e-6);
             forces[m.segment] += (1. - m.fraction) * f;
             forces[(m.segment + 1) % n_markers] += m.fraction * f;
+          }
+    }
+
+
+
+    template <int dim>
+    void
+    Microvilli<dim>::add_springs(
+      const front::Front<dim>              &membrane,
+      std::vector<front::PointSpring<dim>> &springs) const
+    {
+      const unsigned int n_markers = membrane.n_markers();
+      const double       per_depth
+        = 1. / (depth_spacing * units.stress_scale * units.length_scale * 1e-6);
+      for (const auto &m : microvilli)
+        if (m.bonded)
+          {
+            // b in metres; central differences a small fraction of the
+            // bond length (the force is smooth away from the anchor).
+            const Point<dim> b   = base(membrane, m);
+            const double     eps = 1e-4
+                               * std::max((wall.anchor(m.anchor) - b).norm(),
+                                          kinetics.parameters().bond_length);
+            Tensor<2, dim> k;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                Point<dim> plus = b, minus = b;
+                plus[d] += eps;
+                minus[d] -= eps;
+                const Tensor<1, dim> df
+                  = cluster_force(plus, m) - cluster_force(minus, m);
+                // Per unit depth and per solver length.
+                for (unsigned int e = 0; e < dim; ++e)
+                  k[e][d] = -per_depth * metres() * df[e] / (2. * eps);
+              }
+            // Symmetric part, negative eigenvalues clipped.
+            const auto eig
+              = eigenvectors(SymmetricTensor<2, dim>(0.5 * (k + transpose(k))));
+            Tensor<2, dim> psd;
+            for (const auto &[value, vector] : eig)
+              if (value > 0)
+                psd += value * outer_product(vector, vector);
+            springs.push_back({m.segment,
+                               (m.segment + 1) % n_markers,
+                               1. - m.fraction,
+                               m.fraction,
+                               psd});
           }
     }
 

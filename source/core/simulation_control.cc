@@ -59,6 +59,21 @@ namespace cellfront
       "(doc/benchmarks/time_step.md).",
       this->prm,
       Patterns::Double(0.01, 100));
+    add_parameter("semi-implicit membrane stability constant",
+                  semi_implicit_membrane_stability,
+                  "The same as 'membrane stability constant', with 'front "
+                  "coupling/membrane force = semi-implicit' (doc/benchmarks/"
+                  "time_step.md, 'Semi-implicit membrane force').",
+                  this->prm,
+                  Patterns::Double(0.01, 1000));
+    add_parameter(
+      "bond stability constant",
+      bond_stability,
+      "With 'time step = auto' and bonds: c_b in dt <= c_b mu0 / k_max, the "
+      "explicit bond force's limit (k_max: the largest stiffness of a bonded "
+      "cluster, per unit depth; mu0: plasma). 0 disables it.",
+      this->prm,
+      Patterns::Double(0, 1000));
     add_parameter("maximum CFL",
                   maximum_cfl,
                   "With 'time step = auto': dt <= this h / max |u| (the "

@@ -1,6 +1,7 @@
 #include <cellfront/adhesion/cell_adhesion.h>
 #include <cellfront/coupling/immersed_fronts.h>
 #include <cellfront/front/bending.h>
+#include <cellfront/front/semi_implicit_membrane.h>
 
 #include <deal.II/base/exceptions.h>
 
@@ -13,11 +14,13 @@ namespace cellfront
     using namespace dealii;
 
     template <int dim>
-    ImmersedFronts<dim>::ImmersedFronts(std::vector<front::Cell<dim>> cells,
-                                        const CouplingParameters &parameters,
-                                        const DoFHandler<dim>    &velocity_dofs,
-                                        const unsigned int        degree,
-                                        const double              finest_cell)
+    ImmersedFronts<dim>::ImmersedFronts(
+      std::vector<front::Cell<dim>>   cells,
+      const CouplingParameters       &parameters,
+      const DoFHandler<dim>          &velocity_dofs,
+      const unsigned int              degree,
+      const double                    finest_cell,
+      const std::pair<double, double> mean_viscosities)
       : cell_list(std::move(cells))
       , parameters(parameters)
       , h_e(parameters.kernel_width_factor * finest_cell / degree)
@@ -30,6 +33,8 @@ namespace cellfront
           h_e,
           parameters.quadrature_points,
           delta_kernel))
+      , finest_cell(finest_cell)
+      , mean_viscosities(mean_viscosities)
     {}
 
 
@@ -56,10 +61,20 @@ namespace cellfront
 
 
     template <int dim>
-    void
-    ImmersedFronts<dim>::restore(const std::vector<front::Cell<dim>> &saved)
+    typename ImmersedFronts<dim>::State
+    ImmersedFronts<dim>::save() const
     {
-      cell_list = saved;
+      return State{cell_list, last_spread_forces};
+    }
+
+
+
+    template <int dim>
+    void
+    ImmersedFronts<dim>::restore(const State &saved)
+    {
+      cell_list          = saved.cells;
+      last_spread_forces = saved.last_spread_forces;
       ++markers_version;
     }
 
@@ -111,13 +126,89 @@ namespace cellfront
 
     template <int dim>
     void
+    ImmersedFronts<dim>::forces_for_step(
+      const double                       dt,
+      const adhesion::CellAdhesion<dim> *adhesion)
+    {
+      AssertThrow(forces_markers == static_cast<long>(markers_version),
+                  ExcMessage("update_forces() was not called for these "
+                             "markers."));
+      step_forces_markers = markers_version;
+      if (parameters.membrane_force == CouplingParameters::explicit_force)
+        {
+          step_forces = marker_forces;
+          return;
+        }
+      AssertDimension(velocity_n.size(), marker_forces.size());
+      // Before the first step (and after a change of fronts) there is no
+      // last force: dX = dt U^n.
+      const bool have_last = last_spread_forces.size() == marker_forces.size();
+      step_forces.resize(marker_forces.size());
+      unsigned int first = 0;
+      const auto   add
+        = [&](const front::Front<dim>                    &f,
+              const front::MembraneMechanics             &mechanics,
+              const double                                viscosity,
+              const std::vector<front::PointSpring<dim>> &springs) {
+            const unsigned int n                   = f.n_markers();
+            double             reference_perimeter = 0;
+            for (unsigned int k = 0; k < n; ++k)
+              reference_perimeter += f.reference_length(k);
+            const double mobility
+              = reference_perimeter / n
+                / (parameters.mobility_constant * viscosity * finest_cell);
+            const std::vector<double> dt_m(n, dt * mobility);
+            // (diag(1 / (dt m_i)) + K) dX = U^n / m + F + F_bonds - F_last,
+            // and F* = F - K dX.
+            std::vector<Tensor<1, dim>> rhs(n);
+            for (unsigned int i = 0; i < n; ++i)
+              rhs[i] = velocity_n[first + i] * (dt / dt_m[i])
+                       + (have_last ? marker_forces[first + i]
+                                        - last_spread_forces[first + i] :
+                                      Tensor<1, dim>());
+            front::ImplicitSolveInfo          info;
+            const std::vector<Tensor<1, dim>> correction
+              = front::stiffness_times_implicit_displacement(f,
+                                                             *mechanics.law,
+                                                             springs,
+                                                             rhs,
+                                                             dt_m,
+                                                             info);
+            AssertThrow(info.converged,
+                        ExcMessage("the semi-implicit membrane force did not "
+                                   "converge in "
+                                   + std::to_string(info.iterations)
+                                   + " iterations."));
+            for (unsigned int i = 0; i < n; ++i)
+              step_forces[first + i] = marker_forces[first + i] - correction[i];
+            first += n;
+          };
+      for (unsigned int i = 0; i < cell_list.size(); ++i)
+        {
+          const auto &c = cell_list[i];
+          add(c.membrane,
+              c.membrane_mechanics,
+              mean_viscosities.first,
+              adhesion && parameters.semi_implicit_bonds ?
+                adhesion->springs(cell_list, i) :
+                std::vector<front::PointSpring<dim>>());
+          if (c.nucleus)
+            add(*c.nucleus, c.nucleus_mechanics, mean_viscosities.second, {});
+        }
+    }
+
+
+
+    template <int dim>
+    void
     ImmersedFronts<dim>::spread_forces(
       const AffineConstraints<double> &constraints,
       VectorType                      &rhs) const
     {
-      Assert(forces_markers == static_cast<long>(markers_version),
-             ExcMessage("update_forces() was not called for these markers."));
-      coupling->spread(marker_forces, constraints, rhs);
+      Assert(step_forces_markers == static_cast<long>(markers_version),
+             ExcMessage("forces_for_step() was not called for these "
+                        "markers."));
+      coupling->spread(step_forces, constraints, rhs);
     }
 
 
@@ -144,6 +235,7 @@ namespace cellfront
                                    "non-finite."));
         }
       set_all_markers(x);
+      last_spread_forces = step_forces;
       for (unsigned int i = 0; i < cell_list.size(); ++i)
         {
           const auto check = [&](const front::Front<dim> &f,

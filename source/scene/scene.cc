@@ -57,15 +57,17 @@ namespace cellfront
       struct State
       {
         typename flow::NavierStokesProjection<dim>::State flow;
-        std::vector<front::Cell<dim>>                     cells;
+        typename coupling::ImmersedFronts<dim>::State     fronts;
         typename adhesion::CellAdhesion<dim>::State       bonds;
       };
 
       void
       step(const double dt);
-      /// The largest step that the stability estimates allow.
+      /// The largest step that the stability estimates allow; which of them
+      /// binds goes to limiting_bound (for the progress line).
       double
-      stability_limit() const;
+                          stability_limit() const;
+      mutable std::string limiting_bound;
       State
       save() const;
       void
@@ -179,19 +181,24 @@ namespace cellfront
                 scene.adaptation.maximum_level :
                 scene.mesh.initial_global_refinement + (space ? cycle : 0);
           const double h_cell = scene.mesh.cell_size(finest_level, units);
+          const auto  &cells  = scene.cell_population;
+          const double mu0    = scene.material.reference_viscosity();
           fronts              = std::make_unique<coupling::ImmersedFronts<dim>>(
-            scene.cell_population.create(units),
+            cells.create(units),
             scene.coupling_parameters,
             solver->velocity_dof_handler(),
             scene.flow_parameters.velocity_degree,
-            h_cell);
+            h_cell,
+            std::make_pair(
+              0.5 * (1. + cells.cytoplasm_viscosity / mu0),
+              0.5 * (cells.cytoplasm_viscosity + cells.nucleus_viscosity)
+                / mu0));
           if (scene.adhesion_parameters.enabled())
             adhesion = std::make_unique<adhesion::CellAdhesion<dim>>(
               fronts->cells(),
               scene.adhesion_parameters,
               scene.mesh.height(units) * units.length_scale * 1e-6,
               units);
-          const auto &cells = scene.cell_population;
           scene.material.set_cells(
             [this](const typename Triangulation<dim>::active_cell_iterator &c,
                    const std::vector<Point<dim>> &points,
@@ -314,8 +321,10 @@ namespace cellfront
           // Indicators, which rho and mu read during the flow step.
           if (indicator)
             indicator->update(fronts->cells());
-          // Forces: membrane and bonds at X^n (spread by the flow step).
+          // Forces: membrane and bonds at X^n, and the ones the flow step
+          // spreads (semi-implicit membrane: for this dt).
           fronts->update_forces(adhesion.get());
+          fronts->forces_for_step(dt, adhesion.get());
         }
       // Flow: velocity, pressure, correction.
       solver->advance(dt);
@@ -412,11 +421,19 @@ namespace cellfront
       double                   limit = std::numeric_limits<double>::infinity();
       const double             h     = solver->minimal_cell_size();
       // Convection is explicit: CFL.
+      const auto bound = [&limit, this](const double value, const char *what) {
+        if (value < limit)
+          {
+            limit          = value;
+            limiting_bound = what;
+          }
+      };
       const double u_max = solver->velocity().linfty_norm();
       if (u_max > 0)
-        limit = control.maximum_cfl * h / u_max;
-      // The membrane force is explicit: dt <= c mu h / max dT/deps, with the
-      // mean viscosity of the fluids on both sides (solver units: mu0 = 1).
+        bound(control.maximum_cfl * h / u_max, "CFL");
+      // The membrane force: dt <= c mu h / max dT/deps, with the mean
+      // viscosity of the fluids on both sides (solver units: mu0 = 1), and
+      // c from the stability measurements of the scheme in use.
       if (fronts)
         {
           const double mu = 0.5
@@ -424,10 +441,24 @@ namespace cellfront
                                + scene.cell_population.cytoplasm_viscosity
                                    / scene.material.reference_viscosity());
           const double stiffest = front::stiffest_segment(fronts->cells());
+          const double c
+            = scene.coupling_parameters.membrane_force
+                  == coupling::CouplingParameters::semi_implicit_force ?
+                control.semi_implicit_membrane_stability :
+                control.membrane_stability;
           if (stiffest > 0)
-            limit
-              = std::min(limit, control.membrane_stability * mu * h / stiffest);
+            bound(c * mu * h / stiffest, "membrane");
+          // Explicit bonds: dt <= c_b mu0 / k_max.
+          if (adhesion && control.bond_stability > 0
+              && !scene.coupling_parameters.semi_implicit_bonds)
+            {
+              const double k = adhesion->stiffest_bond(fronts->cells());
+              if (k > 0)
+                bound(control.bond_stability / k, "bonds");
+            }
         }
+      if (control.maximum_time_step > 0)
+        bound(control.maximum_time_step / scene.units.time_scale, "maximum");
       return limit;
     }
 
@@ -439,7 +470,7 @@ namespace cellfront
     {
       State s{solver->save_state(), {}, {}};
       if (fronts)
-        s.cells = fronts->cells();
+        s.fronts = fronts->save();
       if (adhesion)
         s.bonds = adhesion->save();
       return s;
@@ -453,7 +484,7 @@ namespace cellfront
     {
       solver->restore_state(s.flow);
       if (fronts)
-        fronts->restore(s.cells);
+        fronts->restore(s.fronts);
       if (adhesion)
         adhesion->restore(s.bonds);
     }
@@ -500,8 +531,10 @@ namespace cellfront
                  << "  D = " << cell_diagnostics->last()[0].D
                  << "  area change = " << std::setprecision(2)
                  << cell_diagnostics->last()[0].area_change;
-          line << std::setprecision(2) << "  dt = " << clock.last_step()
-               << "  CFL = " << solver->cfl_number()
+          line << std::setprecision(2) << "  dt = " << clock.last_step();
+          if (clock.automatic())
+            line << " (" << limiting_bound << ")";
+          line << "  CFL = " << solver->cfl_number()
                << "  du/dt = " << solver->relative_change()
                << "  iterations u/p = " << solver->velocity_iterations() << "/"
                << solver->pressure_iterations()
@@ -509,7 +542,7 @@ namespace cellfront
                << solver->preconditioner_retries()
                << "  dofs = " << solver->n_dofs() << std::fixed
                << std::setprecision(1) << "  wall = " << elapsed << " s";
-          if (!clock.automatic())
+          if (!clock.automatic() && done < clock.planned_steps())
             line << "  left ~ "
                  << elapsed / done * (clock.planned_steps() - done) << " s";
           scene.verbose_out << line.str() << std::endl;
@@ -771,9 +804,9 @@ namespace cellfront
                                + " there, " + std::to_string(value)
                                + " here)."));
       };
-      std::string magic = "cellfront checkpoint 1";
+      std::string magic = "cellfront checkpoint 2";
       ar(magic);
-      AssertThrow(magic == "cellfront checkpoint 1",
+      AssertThrow(magic == "cellfront checkpoint 2",
                   ExcMessage("not a cellfront checkpoint (state.bin)."));
       same(static_cast<unsigned int>(dim), "dimension");
       same(static_cast<unsigned int>(fronts ? fronts->cells().size() : 0),

@@ -39,6 +39,23 @@ namespace cellfront
       add_forces(const std::vector<front::Cell<dim>> &cells,
                  std::vector<dealii::Tensor<1, dim>> &forces) const;
 
+      /// The bonds of cell `cell` as springs on its membrane's markers
+      /// (Microvilli::add_springs()).
+      std::vector<front::PointSpring<dim>>
+      springs(const std::vector<front::Cell<dim>> &cells,
+              const unsigned int                   cell) const
+      {
+        std::vector<front::PointSpring<dim>> s;
+        microvilli[cell].add_springs(cells[cell].membrane, s);
+        return s;
+      }
+
+      /// The largest eigenvalue of any bonded cluster's stiffness (per unit
+      /// depth, solver units; 0 without bonds): what limits an explicit
+      /// time step through the bonds.
+      double
+      stiffest_bond(const std::vector<front::Cell<dim>> &cells) const;
+
       /// Evolve the bonds over dt (solver units) at the current membrane
       /// positions: break, then form.
       void

@@ -2,6 +2,7 @@
 
 #include <cellfront/adhesion/bond_kinetics.h>
 #include <cellfront/core/units.h>
+#include <cellfront/front/semi_implicit_membrane.h>
 
 #include <deal.II/base/parameter_acceptor.h>
 #include <deal.II/base/point.h>
@@ -110,6 +111,14 @@ namespace cellfront
       void
       add_forces(const front::Front<dim> &membrane,
                  dealii::Tensor<1, dim>  *marker_forces) const;
+
+      /// The bonded clusters as springs on the membrane's markers: the
+      /// stiffness -d(force)/d(base) of each cluster (per unit depth,
+      /// solver units, symmetrized and clipped to positive semidefinite),
+      /// for the semi-implicit force (front/semi_implicit_membrane.h).
+      void
+      add_springs(const front::Front<dim>              &membrane,
+                  std::vector<front::PointSpring<dim>> &springs) const;
 
       MicrovilliSummary
       summary(const front::Front<dim> &membrane) const;

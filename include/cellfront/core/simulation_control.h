@@ -15,21 +15,23 @@ namespace cellfront
   public:
     SimulationControl();
 
-    double       start_time             = 0.;
-    double       end_time               = 1.;
-    std::string  time_step              = "auto";
-    double       maximum_time_step      = 0.;
-    double       maximum_growth         = 1.2;
-    unsigned int maximum_retries        = 3;
-    double       membrane_stability     = 8.;
-    double       maximum_cfl            = 0.5;
-    double       steady_state_tolerance = 0.;
-    unsigned int progress_interval      = 10;
-    unsigned int output_interval        = 0;
-    std::string  output_directory       = "output";
-    std::string  output_name            = "solution";
-    std::string  verbosity              = "normal";
-    double       stop_after_detachment  = 0.;
+    double       start_time                       = 0.;
+    double       end_time                         = 1.;
+    std::string  time_step                        = "auto";
+    double       maximum_time_step                = 0.;
+    double       maximum_growth                   = 1.2;
+    unsigned int maximum_retries                  = 3;
+    double       membrane_stability               = 8.;
+    double       semi_implicit_membrane_stability = 16.;
+    double       bond_stability                   = 9.;
+    double       maximum_cfl                      = 0.5;
+    double       steady_state_tolerance           = 0.;
+    unsigned int progress_interval                = 10;
+    unsigned int output_interval                  = 0;
+    std::string  output_directory                 = "output";
+    std::string  output_name                      = "solution";
+    std::string  verbosity                        = "normal";
+    double       stop_after_detachment            = 0.;
 
     /// True for 'time step = auto'.
     bool

@@ -23,6 +23,19 @@ namespace cellfront
       double       band_margin         = 2.;
       double       maximum_area_change = 0.05;
       bool         conserve_area       = true;
+
+      /// 'membrane force', parsed once.
+      enum MembraneForce
+      {
+        explicit_force,
+        semi_implicit_force
+      };
+      MembraneForce membrane_force      = explicit_force;
+      double        mobility_constant   = 1.;
+      bool          semi_implicit_bonds = false;
+
+    private:
+      std::string membrane_force_name = "explicit";
     };
   } // namespace coupling
 } // namespace cellfront

@@ -40,12 +40,16 @@ namespace cellfront
 
       /// Couple to the flow's velocity space (degree `degree`; its dofs may
       /// not be distributed yet); `finest_cell` is the edge of the finest
-      /// cells: the kernel width follows from both.
-      ImmersedFronts(std::vector<front::Cell<dim>>  cells,
-                     const CouplingParameters      &parameters,
-                     const dealii::DoFHandler<dim> &velocity_dofs,
-                     const unsigned int             degree,
-                     const double                   finest_cell);
+      /// cells: the kernel width follows from both. `mean_viscosities`: the
+      /// mean viscosity of the fluids on both sides of a cell membrane and
+      /// of a nucleus (solver units), for the semi-implicit membrane force.
+      ImmersedFronts(std::vector<front::Cell<dim>>   cells,
+                     const CouplingParameters       &parameters,
+                     const dealii::DoFHandler<dim>  &velocity_dofs,
+                     const unsigned int              degree,
+                     const double                    finest_cell,
+                     const std::pair<double, double> mean_viscosities
+                     = {1., 1.});
 
       /// Stage "fronts": the coupling weights at X^n and u^n(X^n).
       void
@@ -57,7 +61,26 @@ namespace cellfront
       void
       update_forces(const adhesion::CellAdhesion<dim> *adhesion);
 
-      /// Spread the forces of update_forces() onto a momentum right-hand
+      /// Stage "forces", for a flow step of size `dt`: the forces to
+      /// spread. With 'membrane force = explicit' those of update_forces().
+      /// With 'semi-implicit' the membranes' elastic forces F at X^n are
+      /// replaced by F* = F - K dX, their linearization about the markers'
+      /// predicted displacement in the step,
+      ///   dX = dt (U^n + m (F* + F_bonds - F_last)),
+      /// with U^n = u^n(X^n), F_last the forces spread in the last accepted
+      /// step and m = l_ref / (c mu h) a marker's local mobility
+      /// ('semi-implicit mobility constant' c): the change of the marker
+      /// velocity that the change of the force causes, taken locally. For
+      /// the membrane's stiff modes this is backward Euler; at rest (U^n = 0,
+      /// forces unchanged) F* = F, so equilibria are those of the explicit
+      /// force. The bonds enter K as springs on the membrane (their stiffness
+      /// at X^n; the kinetics stay explicit). Call after update_forces()
+      /// and begin_step().
+      void
+      forces_for_step(const double                       dt,
+                      const adhesion::CellAdhesion<dim> *adhesion);
+
+      /// Spread the forces of forces_for_step() onto a momentum right-hand
       /// side (not compressed).
       void
       spread_forces(const dealii::AffineConstraints<double> &constraints,
@@ -75,9 +98,17 @@ namespace cellfront
         return cell_list;
       }
 
-      /// Go back to fronts saved from cells() (a step is being retried).
+      /// What a retried step goes back to: the fronts and the forces spread
+      /// in the last accepted step (the semi-implicit force's F_last).
+      struct State
+      {
+        std::vector<front::Cell<dim>>       cells;
+        std::vector<dealii::Tensor<1, dim>> last_spread_forces;
+      };
+      State
+      save() const;
       void
-      restore(const std::vector<front::Cell<dim>> &saved);
+      restore(const State &saved);
 
       /// Segment tensions; total, membrane and adhesion marker forces at the
       /// current markers and bonds (from update_forces()).
@@ -155,7 +186,7 @@ namespace cellfront
             if (nucleus)
               ar(*c.nucleus);
           }
-        ar(work);
+        ar(work, last_spread_forces);
         if (Archive::is_loading)
           {
             ++markers_version;
@@ -177,9 +208,16 @@ namespace cellfront
       std::vector<dealii::Point<dim>>     markers_n;
       std::vector<dealii::Tensor<1, dim>> velocity_n;
 
+      double                    finest_cell;
+      std::pair<double, double> mean_viscosities;
+
       std::vector<double>                 segment_tensions;
       std::vector<dealii::Tensor<1, dim>> marker_forces, elastic_forces,
         bond_forces;
+      /// The forces forces_for_step() chose, and the markers they belong to;
+      /// those of the last step whose markers moved.
+      std::vector<dealii::Tensor<1, dim>> step_forces, last_spread_forces;
+      long                                step_forces_markers = -1;
       /// Markers and membrane forces of the last update_forces(), and the
       /// work done along the path so far.
       std::vector<dealii::Point<dim>>     work_markers;

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <deal.II/base/tensor.h>
+
+#include <vector>
+
+namespace cellfront
+{
+  namespace front
+  {
+    template <int dim>
+    class Front;
+    class MembraneLaw;
+
+    /// A spring that ties a point between two markers of a front, x = wa
+    /// x_a + wb x_b, to a fixed point: the force -K (dx) on that point,
+    /// shared between the two markers with the same weights (a bond cluster
+    /// on a membrane segment). K symmetric positive semidefinite.
+    template <int dim>
+    struct PointSpring
+    {
+      unsigned int           a, b;
+      double                 wa, wb;
+      dealii::Tensor<2, dim> stiffness;
+    };
+
+    /// How the linear solve of linearly_implicit_elastic_forces() went.
+    struct ImplicitSolveInfo
+    {
+      unsigned int iterations = 0;
+      bool         converged  = false;
+    };
+
+    /**
+     * The stiffness part of a linearly implicit membrane force: K dX, where
+     *
+     *   (diag(1 / (dt m_i)) + K) dX = b,
+     *
+     * K is the (positive semidefinite part of the) stiffness -dF/dX of the
+     * front's discrete elastic forces F at its current markers, m_i the
+     * mobility of marker i (`dt_times_mobility`: dt m_i) and b the
+     * right-hand side the caller builds. With
+     * b = U / m + (change of the force), dX is the displacement that the
+     * marker velocity U, corrected locally by m for the change of force
+     * that the displacement itself causes, produces in the step, and
+     * F - K dX is the elastic force at the end of the step to first order
+     * (coupling::ImmersedFronts::forces_for_step(); doc/numerics.md,
+     * "Semi-implicit membrane force"). For a mode of stiffness k the force
+     * seen by the fluid is divided by 1 + dt m k: backward Euler of the
+     * stiff modes, the explicit force where dt m k << 1. K annihilates
+     * translations, so K dX sums to zero.
+     *
+     * K is assembled segment by segment from the law's dT/deps (stretching
+     * along the segment) and T / l (the geometric stiffness across it),
+     * each clipped at zero so that K stays semidefinite: a compressed
+     * segment is left explicit. Bending is not included. `springs` add
+     * their stiffness to K (the bonds of the front's microvilli). The
+     * system is solved by conjugate gradients to `tolerance` relative to b.
+     */
+    template <int dim>
+    std::vector<dealii::Tensor<1, dim>>
+    stiffness_times_implicit_displacement(
+      const Front<dim>                          &front,
+      const MembraneLaw                         &law,
+      const std::vector<PointSpring<dim>>       &springs,
+      const std::vector<dealii::Tensor<1, dim>> &rhs,
+      const std::vector<double>                 &dt_times_mobility,
+      ImplicitSolveInfo                         &info,
+      const double                               tolerance = 1e-10);
+  } // namespace front
+} // namespace cellfront
