@@ -37,7 +37,11 @@ namespace cellfront
             {
               Key k;
               for (unsigned int d = 0; d < dim; ++d)
-                k[d] = bin(markers[m][d]);
+                {
+                  k[d]       = bin(markers[m][d]);
+                  lowest[d]  = m == 0 ? k[d] : std::min(lowest[d], k[d]);
+                  highest[d] = m == 0 ? k[d] : std::max(highest[d], k[d]);
+                }
               bins[k].push_back(m);
             }
         }
@@ -47,11 +51,17 @@ namespace cellfront
         void
         for_each_near(const Point<dim> &lo, const Point<dim> &hi, F f) const
         {
+          // Only the range of occupied bins: a coarse cell far from the
+          // fronts would otherwise look up every empty bin of its box.
+          if (bins.empty())
+            return;
           Key first, last;
           for (unsigned int d = 0; d < dim; ++d)
             {
-              first[d] = bin(lo[d]);
-              last[d]  = bin(hi[d]);
+              first[d] = std::max(bin(lo[d]), lowest[d]);
+              last[d]  = std::min(bin(hi[d]), highest[d]);
+              if (first[d] > last[d])
+                return;
             }
           // All bins first <= k <= last, the first coordinate fastest.
           Key k = first;
@@ -96,6 +106,8 @@ namespace cellfront
         }
         double                                                   size;
         std::unordered_map<Key, std::vector<unsigned int>, Hash> bins;
+        /// The smallest and largest occupied bin in each direction.
+        Key lowest{}, highest{};
       };
 
       template <int dim>

@@ -102,16 +102,18 @@ namespace cellfront
                                                                  2. * segment));
           };
           for (const auto &c : *cells)
-            grids.push_back(
-              {grid(c.membrane), c.nucleus ? grid(*c.nucleus) : nullptr});
+            grids.push_back({grid(c.membrane),
+                             c.nucleus ? grid(*c.nucleus) : nullptr,
+                             c.membrane.bounding_box(),
+                             c.nucleus ? c.nucleus->bounding_box() :
+                                         std::pair<Point<dim>, Point<dim>>()});
         }
       const Point<dim> centre   = cell->center();
       const double     half_box = 0.5 * cell->diameter();
-      const auto       add      = [&](const front::Front<dim>  &f,
-                           const front::SegmentGrid &grid,
-                           std::vector<double>      &values) {
+      const auto       add = [&](const std::pair<Point<dim>, Point<dim>> &box,
+                           const front::SegmentGrid                &grid,
+                           std::vector<double>                     &values) {
         // Skip cells whose box misses the front's box widened by eps.
-        const auto box = f.bounding_box();
         for (unsigned int d = 0; d < dim; ++d)
           if (centre[d] + half_box < box.first[d] - eps
               || centre[d] - half_box > box.second[d] + eps)
@@ -132,9 +134,9 @@ namespace cellfront
       for (unsigned int i = 0; i < cells->size(); ++i)
         {
           const auto &c = (*cells)[i];
-          add(c.membrane, *grids[i].membrane, cytoplasm);
+          add(grids[i].membrane_box, *grids[i].membrane, cytoplasm);
           if (c.nucleus)
-            add(*c.nucleus, *grids[i].nucleus, nucleus);
+            add(grids[i].nucleus_box, *grids[i].nucleus, nucleus);
         }
     }
 

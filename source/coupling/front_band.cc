@@ -1,4 +1,5 @@
 #include <cellfront/coupling/front_band.h>
+#include <cellfront/front/segment_grid.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -31,23 +32,35 @@ namespace cellfront
                          const std::vector<front::Cell<dim>>       &cells) const
     {
       bool refine = false, any = false;
+      // Every front's box and its segments in bins of the band's width: a
+      // cell centre then costs O(1), not O(markers).
+      struct Indexed
+      {
+        std::pair<Point<dim>, Point<dim>> box;
+        front::SegmentGrid                grid;
+      };
+      std::vector<Indexed> fronts;
+      front::for_each_front(
+        cells,
+        [&](const front::Front<dim> &f, const front::MembraneMechanics &) {
+          fronts.push_back(
+            {f.bounding_box(), front::SegmentGrid(f.positions(), width)});
+        });
       for (const auto &cell : tria.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             const Point<dim> centre = cell->center();
             const double     reach  = width + 0.5 * cell->diameter();
-            const auto       near   = [&](const front::Front<dim> &f) {
-              const auto box = f.bounding_box();
+            const auto       near   = [&](const Indexed &f) {
               for (unsigned int d = 0; d < dim; ++d)
-                if (centre[d] < box.first[d] - reach
-                    || centre[d] > box.second[d] + reach)
+                if (centre[d] < f.box.first[d] - reach
+                    || centre[d] > f.box.second[d] + reach)
                   return false;
-              return std::abs(f.signed_distance(centre)) <= reach;
+              return std::abs(f.grid.signed_distance(centre, reach)) <= reach;
             };
             bool in_band = false;
-            for (const auto &c : cells)
-              in_band = in_band || near(c.membrane)
-                        || (c.nucleus && near(*c.nucleus));
+            for (const auto &f : fronts)
+              in_band = in_band || near(f);
             if (in_band && cell->level() < static_cast<int>(maximum_level))
               {
                 cell->set_refine_flag();

@@ -67,6 +67,10 @@ namespace cellfront
       struct Grids
       {
         std::unique_ptr<front::SegmentGrid> membrane, nucleus;
+        /// The fronts' bounding boxes (computed with the grids, not per
+        /// cell).
+        std::pair<dealii::Point<dim>, dealii::Point<dim>> membrane_box,
+          nucleus_box;
       };
       mutable std::vector<Grids>  grids;
       boost::signals2::connection mesh_changed;
