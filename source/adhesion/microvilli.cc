@@ -93,6 +93,13 @@ namespace cellfront
                     "l_b0 [um].",
                     this->prm,
                     Patterns::Double(0));
+      add_parameter("formation tolerance",
+                    formation_tolerance,
+                    "A free microvillus bonds when its tip is within (1 + "
+                    "this) l_b0 of the wall; 0: within l_b0, as the paper "
+                    "states (a calibration parameter, doc/detachment.md).",
+                    this->prm,
+                    Patterns::Double(0, 10));
       add_parameter("boltzmann constant",
                     boltzmann,
                     "k_B [J/K] (Table 1: 1.4e-23).",
@@ -121,6 +128,7 @@ namespace cellfront
       b.microvillus_radius    = microvillus_radius * 1e-6;
       b.microvillus_length    = microvillus_length * 1e-6;
       b.bond_length           = bond_length * 1e-6;
+      b.formation_tolerance   = formation_tolerance;
       b.thermal_energy        = boltzmann * temperature;
       b.balanced              = spring_form == "balanced";
       return b;
@@ -219,7 +227,8 @@ namespace cellfront
             const Tensor<1, dim> outward({s[1] / s.norm(), -s[0] / s.norm()});
             const double         tip_height
               = wall.height(b + p.microvillus_length * outward);
-            if (tip_height > p.bond_length * (1. + 1e-9))
+            if (tip_height
+                > p.bond_length * (1. + p.formation_tolerance) * (1. + 1e-9))
               continue;
             m.anchor = wall.coordinate(b);
             // Equilibrium at the bond length (balanced form: a few fixed-point

@@ -22,6 +22,9 @@ namespace cellfront
       double microvillus_radius    = 0.1e-6;          ///< r_mv [m]
       double microvillus_length    = 0.5e-6;          ///< l_mv0 [m]
       double bond_length           = 0.1e-6;          ///< l_b0 [m]
+      /// A free microvillus bonds when its tip is within
+      /// (1 + formation_tolerance) l_b0 of the wall (the paper: within l_b0).
+      double formation_tolerance = 0.;
       double thermal_energy        = 1.4e-23 * 310.;  ///< k_B T [J]
       /// Force balance of the two springs: false = the paper's eq. (16),
       /// true = with n_b k_b in place of k_b (doc/model.md).

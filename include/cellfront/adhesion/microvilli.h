@@ -56,6 +56,7 @@ namespace cellfront
       double      microvillus_radius    = 0.1;     // um
       double      microvillus_length    = 0.5;     // um
       double      bond_length           = 0.1;     // um
+      double      formation_tolerance   = 0.;      // relative to l_b0
       double      boltzmann             = 1.4e-23; // J/K
       double      temperature           = 310.;    // K
     };
