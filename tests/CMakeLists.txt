@@ -68,6 +68,10 @@ cellfront_script_test(capsule_shear.area_conservation area_conservation.sh
 # at high shear (3.2 Pa) but not at low (0.4 Pa), from two short coarse runs.
 cellfront_script_test(detachment.shear_threshold detachment_shear.sh
   cellfront "detachment checks: OK")
+# The default scene as calibrated (benchmarks/calibrate.sh): attached for
+# 6 ms at 0.4 Pa, detached at 1.6 Pa, at its own resolution (about 100 CPU s).
+cellfront_script_test(detachment.calibrated_default calibrated_default.sh
+  cellfront "calibrated default checks: OK")
 
 # Checkpoint and restart: killed with SIGKILL at a random step after a
 # checkpoint and resumed, a run ends as the uninterrupted one (t_c, final
