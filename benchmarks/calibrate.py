@@ -583,9 +583,13 @@ def describe_set(values):
 
 def write_summary(path, calibration, defaults, best, per_convention, sensitivity, cost, args):
     targets = calibration.targets
+    overall = calibration.best()
     lines = [f"# Calibration summary (level {args.level})", "",
              f"Command: `benchmarks/calibrate.sh {shlex.join(sys.argv[1:])}`", "",
-             f"Best set: {describe_set(best[0])}; objective {best[1]:.3g}.",
+             f"Best set of the grid and the local search: {describe_set(best[0])}; objective {best[1]:.3g} "
+             "(the target table and the sensitivity are about it).",
+             f"Best of every evaluated set, the sensitivity's included: {describe_set(overall[0])}; "
+             f"objective {overall[1]:.3g}.",
              f"Today's defaults: {describe_set(defaults[0])}; objective {defaults[1]:.3g}.", "",
              "## Targets", "",
              "| target | paper | achieved with the best set | penalty | met | achieved with today's defaults | penalty | met |",
