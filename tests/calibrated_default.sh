@@ -4,7 +4,8 @@
 # tau_w = 0.4 Pa the cell stays attached for the 6 ms of issue 8's target,
 # at 1.6 Pa it detaches before 4.5 ms (measured 2026-12-15: t_c = 3.23 ms,
 # the run stopping at 3.34 ms after 39 CPU s; the whole test 121 s in ctest
-# on this project's 2-core machine). Prints the t_c it measured.
+# on this project's 2-core machine; with the semi-implicit membrane force of
+# 0d5b8df merged: t_c = 3.25 ms, 68 s). Prints the t_c it measured.
 #   calibrated_default.sh CELLFRONT SOURCE_DIR
 set -euo pipefail
 exe=$1
