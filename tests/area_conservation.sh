@@ -18,6 +18,7 @@ trap 'rm -rf "$work"' EXIT
 run() { # conserve-area output-subdir
   cat > "$work/$2.prm" <<PRM
 include $src/prm/validation/capsule_shear.prm
+include $src/tests/quiet_run.prm
 subsection mesh adaptation
   set maximum level = 3
 end
@@ -34,9 +35,6 @@ end
 subsection simulation control
   set time step         = 2e-3
   set end time          = 2
-  set output interval   = 0
-  set progress interval = 0
-  set verbosity         = quiet
   set output directory  = $work/$2
 end
 PRM

@@ -15,12 +15,9 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cat > "$work/run.prm" <<PRM
 include $src/prm/validation/bp2000_G0.4.prm
+include $src/tests/quiet_run.prm
 subsection simulation control
   set end time          = 2
-  set output interval   = 0
-  set progress interval = 0
-  set verbosity         = quiet
-  set output directory  = $work/output
 end
 PRM
 (cd "$work" && "$exe" run.prm)

@@ -15,16 +15,13 @@ trap 'rm -rf "$work"' EXIT
 run() { # SHEAR_RATE END_TIME
   cat > "$work/run.prm" <<PRM
 include $src/prm/detachment.prm
+include $src/tests/quiet_run.prm
 subsection units
   set shear rate = $1
 end
 subsection simulation control
   set end time              = $2
   set stop after detachment = 0.1e-3
-  set output interval       = 0
-  set progress interval     = 0
-  set verbosity             = quiet
-  set output directory      = $work/output
 end
 PRM
   (cd "$work" && OMP_NUM_THREADS=1 "$exe" run.prm)

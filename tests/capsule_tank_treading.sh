@@ -12,6 +12,7 @@ trap 'rm -rf "$work"' EXIT
 run() {
   cat > "$work/run.prm" <<PRM
 include $src/prm/validation/capsule_shear.prm
+include $src/tests/quiet_run.prm
 subsection mesh adaptation
   set maximum level = 3
 end
@@ -22,10 +23,6 @@ end
 subsection simulation control
   set time step         = 2e-3
   set end time          = 3
-  set output interval   = 0
-  set progress interval = 0
-  set verbosity         = quiet
-  set output directory  = $work/output
 end
 PRM
   (cd "$work" && "$exe" run.prm)

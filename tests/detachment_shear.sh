@@ -12,6 +12,7 @@ trap 'rm -rf "$work"' EXIT
 run() {
   cat > "$work/run.prm" <<PRM
 include $src/prm/detachment.prm
+include $src/tests/quiet_run.prm
 subsection units
   set shear rate = $1
 end
@@ -25,10 +26,6 @@ subsection simulation control
   set time step             = 5e-6
   set end time              = 3e-3
   set stop after detachment = 0.1e-3
-  set output interval       = 0
-  set progress interval     = 0
-  set verbosity             = quiet
-  set output directory      = $work/output
 end
 PRM
   (cd "$work" && "$exe" run.prm)
