@@ -134,11 +134,9 @@ namespace cellfront
                   ExcMessage("update_forces() was not called for these "
                              "markers."));
       step_forces_markers = markers_version;
+      // Explicit: spread_forces() takes update_forces()'s own.
       if (parameters.membrane_force == CouplingParameters::explicit_force)
-        {
-          step_forces = marker_forces;
-          return;
-        }
+        return;
       AssertDimension(velocity_n.size(), marker_forces.size());
       // Before the first step (and after a change of fronts) there is no
       // last force: dX = dt U^n.
@@ -208,7 +206,12 @@ namespace cellfront
       Assert(step_forces_markers == static_cast<long>(markers_version),
              ExcMessage("forces_for_step() was not called for these "
                         "markers."));
-      coupling->spread(step_forces, constraints, rhs);
+      coupling->spread(parameters.membrane_force
+                           == CouplingParameters::explicit_force ?
+                         marker_forces :
+                         step_forces,
+                       constraints,
+                       rhs);
     }
 
 
@@ -235,7 +238,8 @@ namespace cellfront
                                    "non-finite."));
         }
       set_all_markers(x);
-      last_spread_forces = step_forces;
+      if (parameters.membrane_force == CouplingParameters::semi_implicit_force)
+        last_spread_forces = step_forces;
       for (unsigned int i = 0; i < cell_list.size(); ++i)
         {
           const auto check = [&](const front::Front<dim> &f,

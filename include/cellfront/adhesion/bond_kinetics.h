@@ -25,7 +25,7 @@ namespace cellfront
       /// A free microvillus bonds when its tip is within
       /// (1 + formation_tolerance) l_b0 of the wall (the paper: within l_b0).
       double formation_tolerance = 0.;
-      double thermal_energy        = 1.4e-23 * 310.;  ///< k_B T [J]
+      double thermal_energy      = 1.4e-23 * 310.; ///< k_B T [J]
       /// Force balance of the two springs: false = the paper's eq. (16),
       /// true = with n_b k_b in place of k_b (doc/model.md).
       bool balanced = false;

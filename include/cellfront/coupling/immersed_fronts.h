@@ -214,8 +214,10 @@ namespace cellfront
       std::vector<double>                 segment_tensions;
       std::vector<dealii::Tensor<1, dim>> marker_forces, elastic_forces,
         bond_forces;
-      /// The forces forces_for_step() chose, and the markers they belong to;
-      /// those of the last step whose markers moved.
+      /// Semi-implicit only: the forces forces_for_step() computed, and
+      /// those of the last step whose markers moved (explicit spreads
+      /// marker_forces itself). step_forces_markers: the markers they
+      /// belong to, in either mode.
       std::vector<dealii::Tensor<1, dim>> step_forces, last_spread_forces;
       long                                step_forces_markers = -1;
       /// Markers and membrane forces of the last update_forces(), and the
