@@ -29,6 +29,9 @@ then a one-at-a-time sensitivity around the best set.
                   scenes run
   --sensitivity NAMES  comma-separated parameters stepped one at a time
                   around the best set (default: all; '': none)
+  --with-cached   also evaluate every set whose runs OUT/runs.csv holds in
+                  full at this level (at no cost: earlier calls' grids and
+                  optimizer steps join this call's tables and its best set)
   --dry-run       print the runs and each scene's parameter file; run nothing
 
 Outputs in OUT: runs.csv (one row per finished run, keyed by parameter set,
@@ -514,6 +517,23 @@ class Calibration:
         return min(candidates, key=lambda e: e[1]) if candidates else None
 
 
+def values_from_key(key):
+    """The parameter set of a cache key (set_key's inverse)."""
+    values = {}
+    for item in key.split(";"):
+        name, _, text = item.partition("=")
+        p = PARAMETER_BY_NAME[name]
+        values[name] = int(text) if p.integer else float(text) if p.numeric else text
+    return values
+
+
+def complete_cached_sets(cache, level, scenes):
+    """Every set with all the scenes' runs in the cache at this level."""
+    keys = {k for k, lvl, _ in cache if lvl == level}
+    return [values_from_key(k) for k in sorted(keys)
+            if all((k, level, s) in cache for s in scenes)]
+
+
 def grid_sets(grid):
     names = [p.name for p in PARAMETERS]
     return [dict(zip(names, combo)) for combo in itertools.product(*(grid[n] for n in names))]
@@ -642,6 +662,7 @@ def parse_arguments():
     parser.add_argument("--optimize", default=",".join(p.name for p in PARAMETERS if p.numeric))
     parser.add_argument("--targets", default=",".join(t.name for t in TARGETS))
     parser.add_argument("--sensitivity", default=",".join(p.name for p in PARAMETERS))
+    parser.add_argument("--with-cached", action="store_true")
     parser.add_argument("--dry-run", action="store_true")
     parser.add_argument("--exe", default=str(ROOT / "build" / "cellfront"))
     args = parser.parse_args()
@@ -679,6 +700,11 @@ def main():
     sets = grid + ([defaults] if set_key(defaults) not in {set_key(v) for v in grid} else [])
     runner = Runner(out, Path(args.exe).resolve(), args.jobs, args.level)
     calibration = Calibration(runner, targets)
+    if args.with_cached:
+        known = {set_key(v) for v in sets}
+        cached = [v for v in complete_cached_sets(runner.cache, args.level, calibration.scenes)
+                  if set_key(normalized(v)) not in known]
+        sets += [normalized(v) for v in cached]
 
     print(f"{len(PARAMETERS)} parameters, {len(targets)} targets, {len(calibration.scenes)} scenes per set, "
           f"level {args.level}; grid of {len(grid)} sets (+ today's defaults)")

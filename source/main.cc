@@ -29,6 +29,78 @@ namespace
          "documentation and default\n"
          "Run in parallel with: mpirun -np N cellfront SCENE.prm\n";
   }
+
+  const char *const dimension_documentation
+    = "Space dimension of the scene: 2 (the paper's model, with cells) or 3 "
+      "(a box channel; flow only for now: no cells).";
+
+  /// The file's top-level 'dimension', which picks the Scene to build.
+  class Dimension : public dealii::ParameterAcceptor
+  {
+  public:
+    Dimension()
+      : ParameterAcceptor("/")
+    {
+      add_parameter("dimension",
+                    value,
+                    dimension_documentation,
+                    this->prm,
+                    dealii::Patterns::Integer(2, 3));
+    }
+    unsigned int value = 2;
+  };
+
+  /// Read 'dimension' alone, before any scene declares its parameters.
+  unsigned int
+  read_dimension(const std::string &text)
+  {
+    dealii::ParameterHandler prm;
+    prm.declare_entry("dimension",
+                      "2",
+                      dealii::Patterns::Integer(2, 3),
+                      dimension_documentation);
+    try
+      {
+        prm.parse_input_from_string(text, "", /*skip_undefined=*/true);
+      }
+    catch (const std::exception &)
+      {
+        AssertThrow(false,
+                    dealii::ExcMessage(
+                      "dimension: the allowed values are 2 and 3."));
+      }
+    return prm.get_integer("dimension");
+  }
+
+  template <int dim>
+  int
+  run_scene(const std::string              &text,
+            const std::vector<std::string> &origins,
+            const std::string              &resume)
+  {
+    using namespace dealii;
+    cellfront::scene::Scene<dim> problem(MPI_COMM_WORLD);
+    Dimension                    dimension;
+    if (!resume.empty())
+      problem.resume_from(resume);
+    try
+      {
+        std::istringstream input(text);
+        ParameterAcceptor::initialize(input);
+      }
+    catch (const std::exception &e)
+      {
+        // Name the subsection and the file line of a pattern error.
+        AssertThrow(false,
+                    ExcMessage(cellfront::describe_parameter_error(
+                      text,
+                      origins,
+                      cellfront::error_message(e))));
+      }
+    problem.set_parameter_text(text);
+    problem.setup();
+    return problem.run() ? 0 : 2;
+  }
 } // namespace
 
 int
@@ -57,9 +129,10 @@ main(int argc, char **argv)
 
   try
     {
-      cellfront::scene::Scene<2> problem(MPI_COMM_WORLD);
       if (args[0] == "--print-parameters")
         {
+          cellfront::scene::Scene<2> problem(MPI_COMM_WORLD);
+          Dimension                  dimension;
           ParameterAcceptor::declare_all_parameters();
           if (root)
             ParameterAcceptor::prm.print_parameters(std::cout,
@@ -73,29 +146,13 @@ main(int argc, char **argv)
           const std::string folder = cellfront::checkpoint::find(resume);
           if (args[0] == resume + "/parameters.prm")
             args[0] = folder + "/parameters.prm";
-          problem.resume_from(resume);
         }
       // Includes are resolved from the including file's folder.
       std::vector<std::string> origins;
       const std::string        text
         = cellfront::read_parameter_file(args[0], &origins);
-      try
-        {
-          std::istringstream input(text);
-          ParameterAcceptor::initialize(input);
-        }
-      catch (const std::exception &e)
-        {
-          // Name the subsection and the file line of a pattern error.
-          AssertThrow(false,
-                      ExcMessage(cellfront::describe_parameter_error(
-                        text,
-                        origins,
-                        cellfront::error_message(e))));
-        }
-      problem.set_parameter_text(text);
-      problem.setup();
-      return problem.run() ? 0 : 2;
+      return read_dimension(text) == 3 ? run_scene<3>(text, origins, resume) :
+                                         run_scene<2>(text, origins, resume);
     }
   catch (const std::exception &e)
     {

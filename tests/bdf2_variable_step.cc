@@ -164,7 +164,7 @@ end
                &force,
                timer)
     {
-      setup.mesh.create(triangulation, setup.units, false, 0);
+      setup.mesh.create(triangulation, setup.units, {}, 0);
       solver.setup_dofs();
       ExactVelocity u0;
       ExactPressure p0;

@@ -193,7 +193,7 @@ end
                                            setup.material,
                                            &body_force,
                                            timer);
-    setup.mesh.create(triangulation, setup.units, true, refinements);
+    setup.mesh.create(triangulation, setup.units, {0}, refinements);
     solver.setup_dofs();
     Functions::ZeroFunction<2> zero_velocity(2), zero_pressure(1);
     solver.set_initial_conditions(zero_velocity, zero_pressure, 0.);

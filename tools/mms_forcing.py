@@ -6,11 +6,11 @@
 printed in deal.II's muparser syntax for a `body force` subsection (Debian's
 python3-sympy; run with /usr/bin/python3).
 
-    /usr/bin/python3 tools/mms_forcing.py --u EXPR --v EXPR --p EXPR
+    /usr/bin/python3 tools/mms_forcing.py --u EXPR --v EXPR [--w EXPR] --p EXPR
         [--rho EXPR] [--mu EXPR] [--stokes]
 
-Expressions are in x, y, t (sympy syntax, pi allowed). The script also
-checks that div u = 0.
+Expressions are in x, y, t (and z with --w, the 3D velocity's third
+component; sympy syntax, pi allowed). The script also checks that div u = 0.
 """
 import argparse
 
@@ -38,6 +38,7 @@ def main():
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--u", required=True)
     parser.add_argument("--v", required=True)
+    parser.add_argument("--w", default=None, help="third component (3D)")
     parser.add_argument("--p", required=True)
     parser.add_argument("--rho", default="1")
     parser.add_argument("--mu", default="1")
@@ -45,24 +46,26 @@ def main():
                         help="no convective term")
     a = parser.parse_args()
 
-    x, y, t = sp.symbols("x y t")
-    env = {"x": x, "y": y, "t": t, "pi": sp.pi}
-    u = sp.Matrix([sp.sympify(a.u, env), sp.sympify(a.v, env)])
+    x, y, z, t = sp.symbols("x y z t")
+    env = {"x": x, "y": y, "z": z, "t": t, "pi": sp.pi}
+    components = [a.u, a.v] + ([a.w] if a.w is not None else [])
+    dim = len(components)
+    X = [x, y, z][:dim]
+    u = sp.Matrix([sp.sympify(c, env) for c in components])
     p, rho, mu = (sp.sympify(s, env) for s in (a.p, a.rho, a.mu))
 
-    div = sp.simplify(sp.diff(u[0], x) + sp.diff(u[1], y))
+    div = sp.simplify(sum(sp.diff(u[i], X[i]) for i in range(dim)))
     if div != 0:
         raise SystemExit(f"div u = {div} is not zero")
 
-    X = [x, y]
-    grad = sp.Matrix(2, 2, lambda i, j: sp.diff(u[i], X[j]))
+    grad = sp.Matrix(dim, dim, lambda i, j: sp.diff(u[i], X[j]))
     stress = mu * (grad + grad.T)
     f = []
-    for i in range(2):
+    for i in range(dim):
         inertia = sp.diff(u[i], t)
         if not a.stokes:
-            inertia += sum(u[j] * grad[i, j] for j in range(2))
-        viscous = sum(sp.diff(stress[i, j], X[j]) for j in range(2))
+            inertia += sum(u[j] * grad[i, j] for j in range(dim))
+        viscous = sum(sp.diff(stress[i, j], X[j]) for j in range(dim))
         f.append(sp.simplify(rho * inertia - viscous + sp.diff(p, X[i])))
 
     printer = MuparserPrinter()

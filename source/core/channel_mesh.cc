@@ -5,6 +5,7 @@
 #include <deal.II/grid/grid_tools.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -26,6 +27,13 @@ namespace cellfront
                   "Channel height Hc [um or -].",
                   this->prm,
                   Patterns::Double(1e-300));
+    if (dim == 3)
+      add_parameter("channel width",
+                    channel_width,
+                    "Channel width Wc [um or -] (3D: the extent in z, between "
+                    "the front and back sides).",
+                    this->prm,
+                    Patterns::Double(1e-300));
     add_parameter("coarse cell size",
                   coarse_cell_size,
                   "Edge length of the square coarse cells [um or -]; the "
@@ -64,15 +72,19 @@ namespace cellfront
         s << x;
         return s.str();
       };
-      const double side = std::min(channel_length, channel_height);
+      const double side = std::min({channel_length,
+                                    channel_height,
+                                    dim == 3 ? channel_width : channel_length});
       AssertThrow(std::isfinite(channel_length) && std::isfinite(channel_height)
-                    && coarse_cell_size <= side,
-                  ExcMessage("mesh/coarse cell size = '" + str(coarse_cell_size)
-                             + "': larger than the channel (channel length = "
-                             + str(channel_length)
-                             + ", channel height = " + str(channel_height)
-                             + "); the allowed range is (0, " + str(side)
-                             + "]."));
+                    && std::isfinite(channel_width) && coarse_cell_size <= side,
+                  ExcMessage(
+                    "mesh/coarse cell size = '" + str(coarse_cell_size)
+                    + "': larger than the channel (channel length = "
+                    + str(channel_length)
+                    + ", channel height = " + str(channel_height)
+                    + (dim == 3 ? ", channel width = " + str(channel_width) :
+                                  std::string())
+                    + "); the allowed range is (0, " + str(side) + "]."));
       if (!pre_refinement_box.empty())
         AssertThrow(pre_refinement_box[0] < pre_refinement_box[2]
                       && pre_refinement_box[1] < pre_refinement_box[3],
@@ -103,6 +115,15 @@ namespace cellfront
 
   template <int dim>
   double
+  ChannelMesh<dim>::width(const Units &units) const
+  {
+    return channel_width / units.length_scale;
+  }
+
+
+
+  template <int dim>
+  double
   ChannelMesh<dim>::cell_size(const unsigned int level,
                               const Units       &units) const
   {
@@ -122,7 +143,11 @@ namespace cellfront
       = std::max(1., std::round(channel_length / coarse_cell_size));
     const double ny
       = std::max(1., std::round(channel_height / coarse_cell_size));
-    double n = nx * ny * std::pow(4., level);
+    const double nz
+      = dim == 3 ? std::max(1., std::round(channel_width / coarse_cell_size)) :
+                   1.;
+    const double children = std::pow(2., dim);
+    double       n        = nx * ny * nz * std::pow(children, level);
     if (!pre_refinement_box.empty())
       {
         const auto clip = [](const double a, const double lo, const double hi) {
@@ -134,7 +159,7 @@ namespace cellfront
                          - clip(pre_refinement_box[1], 0., channel_height);
         const double fraction = std::max(0., w) * std::max(0., h)
                                 / (channel_length * channel_height);
-        n += n * fraction * (std::pow(4., pre_refinement_steps) - 1.);
+        n += n * fraction * (std::pow(children, pre_refinement_steps) - 1.);
       }
     return n;
   }
@@ -145,27 +170,34 @@ namespace cellfront
   void
   ChannelMesh<dim>::create(parallel::distributed::Triangulation<dim> &tria,
                            const Units                               &units,
-                           const bool         periodic_in_x,
+                           const std::vector<unsigned int> &periodic_directions,
                            const unsigned int extra_global_refinements) const
   {
-    static_assert(dim == 2, "The channel is two-dimensional for now.");
-    const double                    L = length(units), H = height(units);
-    const double                    h = coarse_cell_size / units.length_scale;
-    const std::vector<unsigned int> repetitions
-      = {std::max(1u, static_cast<unsigned int>(std::lround(L / h))),
-         std::max(1u, static_cast<unsigned int>(std::lround(H / h)))};
+    const double                h = coarse_cell_size / units.length_scale;
+    const std::array<double, 3> extent{
+      {length(units), height(units), width(units)}};
+    std::vector<unsigned int> repetitions(dim);
+    Point<dim>                far_corner;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        repetitions[d]
+          = std::max(1u, static_cast<unsigned int>(std::lround(extent[d] / h)));
+        far_corner[d] = extent[d];
+      }
+    // colorize: the face at x_d = 0 gets id 2 d, the one at x_d = max 2 d + 1.
     GridGenerator::subdivided_hyper_rectangle(tria,
                                               repetitions,
                                               Point<dim>(),
-                                              Point<dim>(L, H),
+                                              far_corner,
                                               /*colorize=*/true);
 
-    if (periodic_in_x)
+    if (!periodic_directions.empty())
       {
         std::vector<GridTools::PeriodicFacePair<
           typename parallel::distributed::Triangulation<dim>::cell_iterator>>
           pairs;
-        GridTools::collect_periodic_faces(tria, inlet, outlet, 0, pairs);
+        for (const unsigned int d : periodic_directions)
+          GridTools::collect_periodic_faces(tria, 2 * d, 2 * d + 1, d, pairs);
         tria.add_periodicity(pairs);
       }
 
@@ -190,4 +222,5 @@ namespace cellfront
   }
 
   template class ChannelMesh<2>;
+  template class ChannelMesh<3>;
 } // namespace cellfront

@@ -97,4 +97,7 @@ namespace cellfront
   template void
   MeshAdaptation::mark_cells<2>(parallel::distributed::Triangulation<2> &,
                                 const Vector<float> &) const;
+  template void
+  MeshAdaptation::mark_cells<3>(parallel::distributed::Triangulation<3> &,
+                                const Vector<float> &) const;
 } // namespace cellfront

@@ -127,4 +127,5 @@ namespace cellfront
   }
 
   template class UserFunction<2>;
+  template class UserFunction<3>;
 } // namespace cellfront

@@ -20,8 +20,8 @@ namespace cellfront
 
     namespace
     {
-      const std::array<std::string, 4> side_names
-        = {{"inlet", "outlet", "bottom", "top"}};
+      const std::array<std::string, 6> side_names
+        = {{"inlet", "outlet", "bottom", "top", "front", "back"}};
 
       template <int dim>
       class PoiseuilleInflow : public Function<dim>
@@ -50,9 +50,13 @@ namespace cellfront
     BoundaryConditions<dim>::BoundaryConditions()
       : ParameterAcceptor("/boundary conditions")
     {
-      const std::array<std::string, 4> defaults
-        = {{"poiseuille", "do-nothing", "no-slip", "no-slip"}};
-      for (unsigned int s = 0; s < 4; ++s)
+      const std::array<std::string, 6> defaults = {{"poiseuille",
+                                                    "do-nothing",
+                                                    "no-slip",
+                                                    "no-slip",
+                                                    "no-slip",
+                                                    "no-slip"}};
+      for (unsigned int s = 0; s < n_sides; ++s)
         {
           type_names[s] = defaults[s];
           enter_subsection(side_names[s]);
@@ -80,7 +84,7 @@ namespace cellfront
                     Patterns::Double(0));
 
       parse_parameters_call_back.connect([this]() {
-        for (unsigned int s = 0; s < 4; ++s)
+        for (unsigned int s = 0; s < n_sides; ++s)
           {
             const std::string &n = type_names[s];
             types[s]             = n == "no-slip"       ? Type::no_slip :
@@ -90,15 +94,17 @@ namespace cellfront
                                    n == "do-nothing"    ? Type::do_nothing :
                                                           Type::periodic;
           }
-        const bool inlet_periodic  = types[0] == Type::periodic;
-        const bool outlet_periodic = types[1] == Type::periodic;
-        AssertThrow(inlet_periodic == outlet_periodic,
-                    ExcMessage("boundary conditions/inlet/type and "
-                               "outlet/type: 'periodic' must be given on both "
-                               "or on neither."));
+        for (unsigned int s = 0; s < n_sides; s += 2)
+          AssertThrow((types[s] == Type::periodic)
+                        == (types[s + 1] == Type::periodic),
+                      ExcMessage("boundary conditions/" + side_names[s]
+                                 + "/type and " + side_names[s + 1]
+                                 + "/type: 'periodic' must be given on both "
+                                   "or on neither."));
         AssertThrow(types[2] != Type::periodic && types[3] != Type::periodic,
                     ExcMessage("boundary conditions/bottom, top/type: only "
-                               "the inlet and outlet can be periodic."));
+                               "the inlet and outlet (and in 3D the front "
+                               "and back) can be periodic."));
       });
     }
 
@@ -144,7 +150,7 @@ namespace cellfront
       const std::vector<Point<dim>> &points,
       const std::vector<double>     &times) const
     {
-      for (unsigned int s = 0; s < 4; ++s)
+      for (unsigned int s = 0; s < n_sides; ++s)
         if (types[s] == Type::velocity)
           velocity_functions[s]->check(points, times);
     }
@@ -165,7 +171,7 @@ namespace cellfront
     BoundaryConditions<dim>::open_sides() const
     {
       std::vector<types::boundary_id> ids;
-      for (unsigned int s = 0; s < 4; ++s)
+      for (unsigned int s = 0; s < n_sides; ++s)
         if (types[s] == Type::traction_free || types[s] == Type::do_nothing)
           ids.push_back(s);
       return ids;
@@ -182,7 +188,7 @@ namespace cellfront
     {
       // Dirichlet values first, periodicity after, as in step-45: the
       // periodicity constraints then skip the wall dofs at the corners.
-      for (unsigned int s = 0; s < 4; ++s)
+      for (unsigned int s = 0; s < n_sides; ++s)
         switch (types[s])
           {
             case Type::no_slip:
@@ -215,11 +221,11 @@ namespace cellfront
             default:
               break;
           }
-      if (periodic_in_x())
+      for (const unsigned int d : periodic_directions())
         DoFTools::make_periodicity_constraints(dof_handler,
-                                               0,
-                                               1,
-                                               0,
+                                               2 * d,
+                                               2 * d + 1,
+                                               d,
                                                constraints);
     }
 
@@ -236,14 +242,15 @@ namespace cellfront
                                                  id,
                                                  Functions::ZeroFunction<dim>(),
                                                  constraints);
-      if (periodic_in_x())
+      for (const unsigned int d : periodic_directions())
         DoFTools::make_periodicity_constraints(dof_handler,
-                                               0,
-                                               1,
-                                               0,
+                                               2 * d,
+                                               2 * d + 1,
+                                               d,
                                                constraints);
     }
 
     template class BoundaryConditions<2>;
+    template class BoundaryConditions<3>;
   } // namespace flow
 } // namespace cellfront

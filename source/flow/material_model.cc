@@ -152,5 +152,6 @@ namespace cellfront
     }
 
     template class MaterialModel<2>;
+    template class MaterialModel<3>;
   } // namespace flow
 } // namespace cellfront

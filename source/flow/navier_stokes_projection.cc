@@ -96,11 +96,11 @@ namespace cellfront
       pressure_constraints.reinit(pressure_relevant);
       DoFTools::make_hanging_node_constraints(pressure_dofs,
                                               pressure_constraints);
-      if (boundary_conditions.periodic_in_x())
+      for (const unsigned int d : boundary_conditions.periodic_directions())
         DoFTools::make_periodicity_constraints(pressure_dofs,
-                                               0,
-                                               1,
-                                               0,
+                                               2 * d,
+                                               2 * d + 1,
+                                               d,
                                                pressure_constraints);
       pressure_constraints.close();
 
@@ -503,7 +503,7 @@ namespace cellfront
       const bool first_step = c.first_step;
 
       do_nothing_sides.clear();
-      for (unsigned int s = 0; s < 4; ++s)
+      for (unsigned int s = 0; s < BoundaryConditions<dim>::n_sides; ++s)
         if (boundary_conditions.type(s)
             == BoundaryConditions<dim>::Type::do_nothing)
           do_nothing_sides.push_back(s);
@@ -743,6 +743,7 @@ namespace cellfront
                     momentum_matrix);
               }
           }
+      last_locally_corrected_cells = corrected_cells;
       last_corrected_cells
         = Utilities::MPI::sum(corrected_cells, mpi_communicator);
 
@@ -1473,5 +1474,6 @@ namespace cellfront
     }
 
     template class NavierStokesProjection<2>;
+    template class NavierStokesProjection<3>;
   } // namespace flow
 } // namespace cellfront

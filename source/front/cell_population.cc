@@ -208,61 +208,73 @@ namespace cellfront
       std::vector<Cell<dim>> cells;
       if (empty())
         return cells;
-      const double L             = units.length_scale;
-      const double R             = radius / L;
-      const double tension_scale = units.stress_scale * units.length_scale;
-      const double bending_scale = tension_scale * L * L;
-      const MembraneMechanics membrane_mechanics{
-        create_membrane_law(membrane_law,
-                            membrane_stiffness / tension_scale,
-                            skalak_c),
-        bending_rigidity / bending_scale};
-      const MembraneMechanics nucleus_mechanics{
-        create_membrane_law(
-          nucleus_law == "same as cell" ? membrane_law : nucleus_law,
-          (nucleus_stiffness > 0 ? nucleus_stiffness : membrane_stiffness)
-            / tension_scale,
-          skalak_c),
-        nucleus_bending / bending_scale};
-
-      std::vector<std::vector<Point<dim>>> shapes;
-      if (shape == "file")
-        for (const auto &file : marker_files)
-          shapes.push_back(read_markers(file, 1. / L));
-      else
-        for (const auto &c : centres)
-          shapes.push_back(
-            shape == "circle" ?
-              circle(Point<dim>(c[0] / L, c[1] / L), R, n_markers) :
-              truncated_circle(c[0] / L,
-                               R,
-                               contact_chord / L,
-                               flat_height / L,
-                               n_markers));
-
-      for (const auto &markers : shapes)
+      if constexpr (dim != 2)
         {
-          Front<dim>                membrane(markers);
-          std::optional<Front<dim>> nucleus_front;
-          if (nucleus)
-            {
-              const double r
-                = std::sqrt(nucleus_fraction * membrane.area() / M_PI);
-              const double perimeter_ratio
-                = 2. * M_PI * r
-                  / (2. * M_PI * std::sqrt(membrane.area() / M_PI));
-              const unsigned int n
-                = std::max(8u,
-                           static_cast<unsigned int>(
-                             std::lround(n_markers * perimeter_ratio)));
-              nucleus_front.emplace(circle(membrane.centroid(), r, n));
-            }
-          cells.push_back(Cell<dim>{membrane,
-                                    nucleus_front,
-                                    membrane_mechanics,
-                                    nucleus_mechanics});
+          AssertThrow(false,
+                      ExcMessage("cells/shape = " + shape
+                                 + ": cells in 3D are not implemented yet "
+                                   "(3D scenes are flow-only: cells/shape = "
+                                   "none)."));
+          return cells;
         }
-      return cells;
+      else
+        {
+          const double L             = units.length_scale;
+          const double R             = radius / L;
+          const double tension_scale = units.stress_scale * units.length_scale;
+          const double bending_scale = tension_scale * L * L;
+          const MembraneMechanics membrane_mechanics{
+            create_membrane_law(membrane_law,
+                                membrane_stiffness / tension_scale,
+                                skalak_c),
+            bending_rigidity / bending_scale};
+          const MembraneMechanics nucleus_mechanics{
+            create_membrane_law(
+              nucleus_law == "same as cell" ? membrane_law : nucleus_law,
+              (nucleus_stiffness > 0 ? nucleus_stiffness : membrane_stiffness)
+                / tension_scale,
+              skalak_c),
+            nucleus_bending / bending_scale};
+
+          std::vector<std::vector<Point<dim>>> shapes;
+          if (shape == "file")
+            for (const auto &file : marker_files)
+              shapes.push_back(read_markers(file, 1. / L));
+          else
+            for (const auto &c : centres)
+              shapes.push_back(
+                shape == "circle" ?
+                  circle(Point<dim>(c[0] / L, c[1] / L), R, n_markers) :
+                  truncated_circle(c[0] / L,
+                                   R,
+                                   contact_chord / L,
+                                   flat_height / L,
+                                   n_markers));
+
+          for (const auto &markers : shapes)
+            {
+              Front<dim>                membrane(markers);
+              std::optional<Front<dim>> nucleus_front;
+              if (nucleus)
+                {
+                  const double r
+                    = std::sqrt(nucleus_fraction * membrane.area() / M_PI);
+                  const double perimeter_ratio
+                    = 2. * M_PI * r
+                      / (2. * M_PI * std::sqrt(membrane.area() / M_PI));
+                  const unsigned int n
+                    = std::max(8u,
+                               static_cast<unsigned int>(
+                                 std::lround(n_markers * perimeter_ratio)));
+                  nucleus_front.emplace(circle(membrane.centroid(), r, n));
+                }
+              cells.push_back(Cell<dim>{membrane,
+                                        nucleus_front,
+                                        membrane_mechanics,
+                                        nucleus_mechanics});
+            }
+          return cells;
+        }
     }
 
     template <int dim>
@@ -325,6 +337,7 @@ namespace cellfront
 
 
     template class CellPopulation<2>;
+    template class CellPopulation<3>;
     template void
     add_membrane_forces(const Front<2> &,
                         const MembraneMechanics &,

@@ -37,6 +37,11 @@ namespace cellfront
   {
     using namespace dealii;
 
+    /// Cells (fronts, adhesion, their diagnostics) exist in 2D only for now:
+    /// a 3D scene is flow-only, and their code is not instantiated for it.
+    template <int dim>
+    constexpr bool with_cells = (dim == 2);
+
     /**
      * One run of a scene: the channel, the flow, the cells and the time loop
      * over them. Everything a run creates lives here and dies with it.
@@ -160,7 +165,7 @@ namespace cellfront
       const bool   space = scene.study.refine == "space";
       scene.mesh.create(triangulation,
                         units,
-                        scene.boundary_conditions.periodic_in_x(),
+                        scene.boundary_conditions.periodic_directions(),
                         space ? cycle : 0);
 
       force  = std::make_unique<ScaledFunction<dim>>(scene.body_force,
@@ -174,76 +179,77 @@ namespace cellfront
         scene.flow_parameters.use_body_force ? force.get() : nullptr,
         timer);
 
-      if (!scene.cell_population.empty())
-        {
-          const unsigned int finest_level
-            = scene.adaptation.front_band() ?
-                scene.adaptation.maximum_level :
-                scene.mesh.initial_global_refinement + (space ? cycle : 0);
-          const double h_cell = scene.mesh.cell_size(finest_level, units);
-          const auto  &cells  = scene.cell_population;
-          const double mu0    = scene.material.reference_viscosity();
-          fronts              = std::make_unique<coupling::ImmersedFronts<dim>>(
-            cells.create(units),
-            scene.coupling_parameters,
-            solver->velocity_dof_handler(),
-            scene.flow_parameters.velocity_degree,
-            h_cell,
-            std::make_pair(
-              0.5 * (1. + cells.cytoplasm_viscosity / mu0),
-              0.5 * (cells.cytoplasm_viscosity + cells.nucleus_viscosity)
-                / mu0));
-          if (scene.adhesion_parameters.enabled())
-            adhesion = std::make_unique<adhesion::CellAdhesion<dim>>(
-              fronts->cells(),
-              scene.adhesion_parameters,
-              scene.mesh.height(units) * units.length_scale * 1e-6,
-              units);
-          scene.material.set_cells(
-            [this](const typename Triangulation<dim>::active_cell_iterator &c,
-                   const std::vector<Point<dim>> &points,
-                   std::vector<double>           &cytoplasm,
-                   std::vector<double>           &nucleus) {
-              indicator->values(c, points, cytoplasm, nucleus);
-            },
-            cells.cytoplasm_density,
-            cells.cytoplasm_viscosity,
-            cells.has_nucleus() ? cells.nucleus_density :
-                                  cells.cytoplasm_density,
-            cells.has_nucleus() ? cells.nucleus_viscosity :
-                                  cells.cytoplasm_viscosity);
-          // Equal fluids: no indicator is built or evaluated.
-          if (!scene.material.constant())
-            {
-              coupling::IndicatorSetup<dim> setup;
-              setup.triangulation  = &triangulation;
-              setup.support_radius = fronts->support_radius();
-              setup.kernel         = fronts->kernel();
-              setup.kernel_width   = fronts->kernel_width();
-              setup.quadrature_points
-                = scene.coupling_parameters.quadrature_points;
-              setup.periodic_in_x = scene.boundary_conditions.periodic_in_x();
-              indicator           = coupling::create_indicator<dim>(
-                scene.coupling_parameters.indicator,
-                setup);
-            }
-          solver->set_force_callback(
-            [this](
-              const AffineConstraints<double> &constraints,
-              typename flow::NavierStokesProjection<dim>::VectorType &rhs) {
-              fronts->spread_forces(constraints, rhs);
-            });
-          if (scene.adaptation.front_band())
-            {
-              band = std::make_unique<coupling::FrontBand<dim>>(
-                fronts->support_radius()
-                  + scene.coupling_parameters.band_margin * h_cell,
-                scene.coupling_parameters.band_margin * h_cell,
-                scene.adaptation.minimum_level,
-                scene.adaptation.maximum_level);
-              band->fit(triangulation, fronts->cells());
-            }
-        }
+      if constexpr (with_cells<dim>)
+        if (!scene.cell_population.empty())
+          {
+            const unsigned int finest_level
+              = scene.adaptation.front_band() ?
+                  scene.adaptation.maximum_level :
+                  scene.mesh.initial_global_refinement + (space ? cycle : 0);
+            const double h_cell = scene.mesh.cell_size(finest_level, units);
+            const auto  &cells  = scene.cell_population;
+            const double mu0    = scene.material.reference_viscosity();
+            fronts = std::make_unique<coupling::ImmersedFronts<dim>>(
+              cells.create(units),
+              scene.coupling_parameters,
+              solver->velocity_dof_handler(),
+              scene.flow_parameters.velocity_degree,
+              h_cell,
+              std::make_pair(
+                0.5 * (1. + cells.cytoplasm_viscosity / mu0),
+                0.5 * (cells.cytoplasm_viscosity + cells.nucleus_viscosity)
+                  / mu0));
+            if (scene.adhesion_parameters.enabled())
+              adhesion = std::make_unique<adhesion::CellAdhesion<dim>>(
+                fronts->cells(),
+                scene.adhesion_parameters,
+                scene.mesh.height(units) * units.length_scale * 1e-6,
+                units);
+            scene.material.set_cells(
+              [this](const typename Triangulation<dim>::active_cell_iterator &c,
+                     const std::vector<Point<dim>> &points,
+                     std::vector<double>           &cytoplasm,
+                     std::vector<double>           &nucleus) {
+                indicator->values(c, points, cytoplasm, nucleus);
+              },
+              cells.cytoplasm_density,
+              cells.cytoplasm_viscosity,
+              cells.has_nucleus() ? cells.nucleus_density :
+                                    cells.cytoplasm_density,
+              cells.has_nucleus() ? cells.nucleus_viscosity :
+                                    cells.cytoplasm_viscosity);
+            // Equal fluids: no indicator is built or evaluated.
+            if (!scene.material.constant())
+              {
+                coupling::IndicatorSetup<dim> setup;
+                setup.triangulation  = &triangulation;
+                setup.support_radius = fronts->support_radius();
+                setup.kernel         = fronts->kernel();
+                setup.kernel_width   = fronts->kernel_width();
+                setup.quadrature_points
+                  = scene.coupling_parameters.quadrature_points;
+                setup.periodic_in_x = scene.boundary_conditions.periodic_in_x();
+                indicator           = coupling::create_indicator<dim>(
+                  scene.coupling_parameters.indicator,
+                  setup);
+              }
+            solver->set_force_callback(
+              [this](
+                const AffineConstraints<double> &constraints,
+                typename flow::NavierStokesProjection<dim>::VectorType &rhs) {
+                fronts->spread_forces(constraints, rhs);
+              });
+            if (scene.adaptation.front_band())
+              {
+                band = std::make_unique<coupling::FrontBand<dim>>(
+                  fronts->support_radius()
+                    + scene.coupling_parameters.band_margin * h_cell,
+                  scene.coupling_parameters.band_margin * h_cell,
+                  scene.adaptation.minimum_level,
+                  scene.adaptation.maximum_level);
+                band->fit(triangulation, fronts->cells());
+              }
+          }
       solver->setup_dofs();
 
       ScaledFunction<dim> u0(scene.initial_velocity,
@@ -264,35 +270,38 @@ namespace cellfront
       scene.verbose_out << std::endl;
 
       const bool resuming = !scene.resume_folder.empty();
-      if (fronts)
-        {
-          fronts->update_forces(adhesion.get());
-          initial_energy = fronts->membrane_energy();
-          cell_diagnostics
-            = std::make_unique<diagnostics::CellDiagnostics<dim>>(
-              scene.control.output_directory,
-              units,
-              scene.mpi_communicator,
-              resuming);
-        }
+      if constexpr (with_cells<dim>)
+        if (fronts)
+          {
+            fronts->update_forces(adhesion.get());
+            initial_energy = fronts->membrane_energy();
+            cell_diagnostics
+              = std::make_unique<diagnostics::CellDiagnostics<dim>>(
+                scene.control.output_directory,
+                units,
+                scene.mpi_communicator,
+                resuming);
+          }
       if (resuming)
         {
           load_checkpoint(checkpoint::find(scene.resume_folder));
           return;
         }
-      if (fronts)
-        {
-          const auto a = adhesion ? adhesion->summaries(fronts->cells()) :
-                                    std::vector<adhesion::MicrovilliSummary>();
-          cell_diagnostics->write_time_series(clock.time(),
-                                              fronts->cells(),
-                                              fronts->tensions(),
-                                              a);
-          for (unsigned int i = 0; i < a.size(); ++i)
-            scene.pcout << "cell " << i << ": " << a[i].bonded
-                        << " bonded microvilli at the start, "
-                        << std::lround(a[i].bonds) << " bonds" << std::endl;
-        }
+      if constexpr (with_cells<dim>)
+        if (fronts)
+          {
+            const auto a = adhesion ?
+                             adhesion->summaries(fronts->cells()) :
+                             std::vector<adhesion::MicrovilliSummary>();
+            cell_diagnostics->write_time_series(clock.time(),
+                                                fronts->cells(),
+                                                fronts->tensions(),
+                                                a);
+            for (unsigned int i = 0; i < a.size(); ++i)
+              scene.pcout << "cell " << i << ": " << a[i].bonded
+                          << " bonded microvilli at the start, "
+                          << std::lround(a[i].bonds) << " bonds" << std::endl;
+          }
       if (scene.control.output_interval > 0)
         write_output();
     }
@@ -313,30 +322,32 @@ namespace cellfront
     void
     Scene<dim>::Run::step(const double dt)
     {
-      if (fronts)
-        {
-          TimerOutput::Scope scope(timer, "fronts");
-          // Fronts: coupling weights at X^n, u^n(X^n).
-          fronts->begin_step(solver->velocity());
-          // Indicators, which rho and mu read during the flow step.
-          if (indicator)
-            indicator->update(fronts->cells());
-          // Forces: membrane and bonds at X^n, and the ones the flow step
-          // spreads (semi-implicit membrane: for this dt).
-          fronts->update_forces(adhesion.get());
-          fronts->forces_for_step(dt, adhesion.get());
-        }
+      if constexpr (with_cells<dim>)
+        if (fronts)
+          {
+            TimerOutput::Scope scope(timer, "fronts");
+            // Fronts: coupling weights at X^n, u^n(X^n).
+            fronts->begin_step(solver->velocity());
+            // Indicators, which rho and mu read during the flow step.
+            if (indicator)
+              indicator->update(fronts->cells());
+            // Forces: membrane and bonds at X^n, and the ones the flow step
+            // spreads (semi-implicit membrane: for this dt).
+            fronts->update_forces(adhesion.get());
+            fronts->forces_for_step(dt, adhesion.get());
+          }
       // Flow: velocity, pressure, correction.
       solver->advance(dt);
-      if (fronts)
-        {
-          TimerOutput::Scope scope(timer, "fronts");
-          // Markers: Heun with u^n(X^n) and u^{n+1}(X*); checks; areas.
-          fronts->move_markers(solver->velocity(), dt);
-          // Adhesion: bonds evolve, break and form at X^{n+1}.
-          if (adhesion)
-            adhesion->advance(fronts->cells(), dt);
-        }
+      if constexpr (with_cells<dim>)
+        if (fronts)
+          {
+            TimerOutput::Scope scope(timer, "fronts");
+            // Markers: Heun with u^n(X^n) and u^{n+1}(X*); checks; areas.
+            fronts->move_markers(solver->velocity(), dt);
+            // Adhesion: bonds evolve, break and form at X^{n+1}.
+            if (adhesion)
+              adhesion->advance(fronts->cells(), dt);
+          }
     }
 
 
@@ -434,29 +445,30 @@ namespace cellfront
       // The membrane force: dt <= c mu h / max dT/deps, with the mean
       // viscosity of the fluids on both sides (solver units: mu0 = 1), and
       // c from the stability measurements of the scheme in use.
-      if (fronts)
-        {
-          const double mu = 0.5
-                            * (1.
-                               + scene.cell_population.cytoplasm_viscosity
-                                   / scene.material.reference_viscosity());
-          const double stiffest = front::stiffest_segment(fronts->cells());
-          const double c
-            = scene.coupling_parameters.membrane_force
-                  == coupling::CouplingParameters::semi_implicit_force ?
-                control.semi_implicit_membrane_stability :
-                control.membrane_stability;
-          if (stiffest > 0)
-            bound(c * mu * h / stiffest, "membrane");
-          // Explicit bonds: dt <= c_b mu0 / k_max.
-          if (adhesion && control.bond_stability > 0
-              && !scene.coupling_parameters.semi_implicit_bonds)
-            {
-              const double k = adhesion->stiffest_bond(fronts->cells());
-              if (k > 0)
-                bound(control.bond_stability / k, "bonds");
-            }
-        }
+      if constexpr (with_cells<dim>)
+        if (fronts)
+          {
+            const double mu = 0.5
+                              * (1.
+                                 + scene.cell_population.cytoplasm_viscosity
+                                     / scene.material.reference_viscosity());
+            const double stiffest = front::stiffest_segment(fronts->cells());
+            const double c
+              = scene.coupling_parameters.membrane_force
+                    == coupling::CouplingParameters::semi_implicit_force ?
+                  control.semi_implicit_membrane_stability :
+                  control.membrane_stability;
+            if (stiffest > 0)
+              bound(c * mu * h / stiffest, "membrane");
+            // Explicit bonds: dt <= c_b mu0 / k_max.
+            if (adhesion && control.bond_stability > 0
+                && !scene.coupling_parameters.semi_implicit_bonds)
+              {
+                const double k = adhesion->stiffest_bond(fronts->cells());
+                if (k > 0)
+                  bound(control.bond_stability / k, "bonds");
+              }
+          }
       if (control.maximum_time_step > 0)
         bound(control.maximum_time_step / scene.units.time_scale, "maximum");
       return limit;
@@ -469,10 +481,12 @@ namespace cellfront
     Scene<dim>::Run::save() const
     {
       State s{solver->save_state(), {}, {}};
-      if (fronts)
-        s.fronts = fronts->save();
-      if (adhesion)
-        s.bonds = adhesion->save();
+      if constexpr (with_cells<dim>)
+        if (fronts)
+          s.fronts = fronts->save();
+      if constexpr (with_cells<dim>)
+        if (adhesion)
+          s.bonds = adhesion->save();
       return s;
     }
 
@@ -483,10 +497,12 @@ namespace cellfront
     Scene<dim>::Run::restore(const State &s)
     {
       solver->restore_state(s.flow);
-      if (fronts)
-        fronts->restore(s.fronts);
-      if (adhesion)
-        adhesion->restore(s.bonds);
+      if constexpr (with_cells<dim>)
+        if (fronts)
+          fronts->restore(s.fronts);
+      if constexpr (with_cells<dim>)
+        if (adhesion)
+          adhesion->restore(s.bonds);
     }
 
 
@@ -498,19 +514,21 @@ namespace cellfront
       const SimulationControl &control = scene.control;
       const Units             &units   = scene.units;
       const unsigned int       done    = clock.steps();
-      if (fronts)
-        {
-          fronts->update_forces(adhesion.get());
-          const auto a = adhesion ? adhesion->summaries(fronts->cells()) :
-                                    std::vector<adhesion::MicrovilliSummary>();
-          cell_diagnostics->write_time_series(solver->time(),
-                                              fronts->cells(),
-                                              fronts->tensions(),
-                                              a);
-          deformation_history.push_back(cell_diagnostics->last()[0].D);
-          if (adhesion)
-            detachment.update(solver->time(), a);
-        }
+      if constexpr (with_cells<dim>)
+        if (fronts)
+          {
+            fronts->update_forces(adhesion.get());
+            const auto a = adhesion ?
+                             adhesion->summaries(fronts->cells()) :
+                             std::vector<adhesion::MicrovilliSummary>();
+            cell_diagnostics->write_time_series(solver->time(),
+                                                fronts->cells(),
+                                                fronts->tensions(),
+                                                a);
+            deformation_history.push_back(cell_diagnostics->last()[0].D);
+            if (adhesion)
+              detachment.update(solver->time(), a);
+          }
       if (control.steady_state_tolerance > 0
           && solver->relative_change() < control.steady_state_tolerance)
         steady = true;
@@ -526,11 +544,12 @@ namespace cellfront
                << units.time_unit() << "]";
           if (units.physical())
             line << " (" << solver->time() * units.time_scale * 1e3 << " ms)";
-          if (fronts)
-            line << std::setprecision(3)
-                 << "  D = " << cell_diagnostics->last()[0].D
-                 << "  area change = " << std::setprecision(2)
-                 << cell_diagnostics->last()[0].area_change;
+          if constexpr (with_cells<dim>)
+            if (fronts)
+              line << std::setprecision(3)
+                   << "  D = " << cell_diagnostics->last()[0].D
+                   << "  area change = " << std::setprecision(2)
+                   << cell_diagnostics->last()[0].area_change;
           line << std::setprecision(2) << "  dt = " << clock.last_step();
           if (clock.automatic())
             line << " (" << limiting_bound << ")";
@@ -566,11 +585,12 @@ namespace cellfront
         else
           solver->finish_mesh_change();
       };
-      if (band && band->needs_fit(fronts->cells()))
-        {
-          TimerOutput::Scope scope(timer, "adapt mesh");
-          band->follow(triangulation, fronts->cells(), transfer);
-        }
+      if constexpr (with_cells<dim>)
+        if (band && band->needs_fit(fronts->cells()))
+          {
+            TimerOutput::Scope scope(timer, "adapt mesh");
+            band->follow(triangulation, fronts->cells(), transfer);
+          }
       if (scene.adaptation.due(clock.steps()))
         {
           TimerOutput::Scope scope(timer, "adapt mesh");
@@ -590,28 +610,29 @@ namespace cellfront
     void
     Scene<dim>::Run::write_output(const bool last_good)
     {
-      if (fronts)
-        {
-          // After restore() (last good) the forces belong to other markers.
-          fronts->update_forces(adhesion.get());
-          diagnostics::MarkerProfiles<dim> profiles;
-          if (adhesion)
-            profiles.adhesion_force = fronts->adhesion_forces();
-          profiles.fluid_tangential_stress
-            = diagnostics::fluid_tangential_stress(
-              solver->velocity_dof_handler(),
-              solver->velocity(),
-              fronts->cells(),
-              fronts->support_radius(),
-              scene.material.constant_viscosity());
-          cell_diagnostics->write_fronts(output_index,
-                                         solver->time(),
-                                         fronts->cells(),
-                                         fronts->tensions(),
-                                         fronts->membrane_forces(),
-                                         profiles,
-                                         last_good);
-        }
+      if constexpr (with_cells<dim>)
+        if (fronts)
+          {
+            // After restore() (last good) the forces belong to other markers.
+            fronts->update_forces(adhesion.get());
+            diagnostics::MarkerProfiles<dim> profiles;
+            if (adhesion)
+              profiles.adhesion_force = fronts->adhesion_forces();
+            profiles.fluid_tangential_stress
+              = diagnostics::fluid_tangential_stress(
+                solver->velocity_dof_handler(),
+                solver->velocity(),
+                fronts->cells(),
+                fronts->support_radius(),
+                scene.material.constant_viscosity());
+            cell_diagnostics->write_fronts(output_index,
+                                           solver->time(),
+                                           fronts->cells(),
+                                           fronts->tensions(),
+                                           fronts->membrane_forces(),
+                                           profiles,
+                                           last_good);
+          }
       if (last_good)
         fields.write(solver->velocity_dof_handler(),
                      solver->velocity(),
@@ -639,111 +660,113 @@ namespace cellfront
       const Units &units = scene.units;
       auto        &pcout = scene.pcout;
       char         line[256];
-      if (fronts)
-        {
-          // What the cells did, in few digits (the tests compare this).
-          const auto &m = cell_diagnostics->last();
-          for (unsigned int i = 0; i < m.size(); ++i)
-            {
-              std::snprintf(line,
-                            sizeof(line),
-                            "cell %u at t = %.3g [%s]: D = %.3f, theta/pi = "
-                            "%.3f, area change = %.1e\n",
-                            i,
-                            solver->time(),
-                            units.time_unit().c_str(),
-                            m[i].D,
-                            m[i].theta / M_PI,
-                            // Below 1e-9 a change is solver tolerance or
-                            // round-off (the area correction): 0.
-                            std::abs(m[i].area_change) < 1e-9 ?
-                              0. :
-                              m[i].area_change);
-              pcout << line;
-            }
-          // Energy balance of the membranes: what they store plus what
-          // their forces did on the fluid is conserved (to the trapezoidal
-          // rule over the marker paths, O(dX^3) per step).
+      if constexpr (with_cells<dim>)
+        if (fronts)
           {
-            const double stored = fronts->membrane_energy() - initial_energy;
-            const double work   = fronts->membrane_work();
-            const double scale  = std::max(std::abs(stored), std::abs(work));
-            const double mismatch
-              = scale > 0 ? std::abs(stored + work) / scale : 0.;
-            scene.verbose_out << "membrane energy change " << stored
-                              << ", work of the membrane forces on the fluid "
-                              << work << ", relative mismatch " << mismatch
-                              << std::endl;
-            std::snprintf(line,
-                          sizeof(line),
-                          "membrane energy change %.3e [solver units]; "
-                          "energy + work on the fluid conserved to 1e-3: "
-                          "%s\n",
-                          stored,
-                          mismatch <= 1e-3 ? "yes" : "NO");
-            pcout << line;
+            // What the cells did, in few digits (the tests compare this).
+            const auto &m = cell_diagnostics->last();
+            for (unsigned int i = 0; i < m.size(); ++i)
+              {
+                std::snprintf(line,
+                              sizeof(line),
+                              "cell %u at t = %.3g [%s]: D = %.3f, theta/pi = "
+                              "%.3f, area change = %.1e\n",
+                              i,
+                              solver->time(),
+                              units.time_unit().c_str(),
+                              m[i].D,
+                              m[i].theta / M_PI,
+                              // Below 1e-9 a change is solver tolerance or
+                              // round-off (the area correction): 0.
+                              std::abs(m[i].area_change) < 1e-9 ?
+                                0. :
+                                m[i].area_change);
+                pcout << line;
+              }
+            // Energy balance of the membranes: what they store plus what
+            // their forces did on the fluid is conserved (to the trapezoidal
+            // rule over the marker paths, O(dX^3) per step).
+            {
+              const double stored = fronts->membrane_energy() - initial_energy;
+              const double work   = fronts->membrane_work();
+              const double scale  = std::max(std::abs(stored), std::abs(work));
+              const double mismatch
+                = scale > 0 ? std::abs(stored + work) / scale : 0.;
+              scene.verbose_out << "membrane energy change " << stored
+                                << ", work of the membrane forces on the fluid "
+                                << work << ", relative mismatch " << mismatch
+                                << std::endl;
+              std::snprintf(line,
+                            sizeof(line),
+                            "membrane energy change %.3e [solver units]; "
+                            "energy + work on the fluid conserved to 1e-3: "
+                            "%s\n",
+                            stored,
+                            mismatch <= 1e-3 ? "yes" : "NO");
+              pcout << line;
+            }
+            if (!deformation_history.empty())
+              {
+                pcout << "cell 0 D at 1/4, 1/2, 3/4 and all of the run:";
+                const unsigned int n = deformation_history.size();
+                for (const double f : {0.25, 0.5, 0.75, 1.})
+                  {
+                    const unsigned int k = std::min<unsigned int>(
+                      n - 1,
+                      static_cast<unsigned int>(std::lround(f * n)) - 1);
+                    std::snprintf(line,
+                                  sizeof(line),
+                                  " %.3f",
+                                  deformation_history[k]);
+                    pcout << line;
+                  }
+                pcout << std::endl;
+              }
           }
-          if (!deformation_history.empty())
-            {
-              pcout << "cell 0 D at 1/4, 1/2, 3/4 and all of the run:";
-              const unsigned int n = deformation_history.size();
-              for (const double f : {0.25, 0.5, 0.75, 1.})
-                {
-                  const unsigned int k = std::min<unsigned int>(
-                    n - 1,
-                    static_cast<unsigned int>(std::lround(f * n)) - 1);
-                  std::snprintf(line,
-                                sizeof(line),
-                                " %.3f",
-                                deformation_history[k]);
-                  pcout << line;
-                }
-              pcout << std::endl;
-            }
-        }
-      if (adhesion)
-        {
-          const auto a = adhesion->summaries(fronts->cells());
-          for (unsigned int i = 0; i < a.size(); ++i)
-            {
-              std::snprintf(line,
-                            sizeof(line),
-                            "cell %u: %u bonded microvilli at the end; %u "
-                            "clusters formed after the start, %u broken, "
-                            "%u of them rearmost; first rupture at the "
-                            "trailing edge: %s\n",
-                            i,
-                            a[i].bonded,
-                            a[i].formed,
-                            a[i].ruptures,
-                            a[i].trailing_ruptures,
-                            a[i].ruptures == 0          ? "none" :
-                            a[i].first_rupture_trailing ? "yes" :
-                                                          "no");
-              pcout << line;
-            }
-          if (detachment.detached())
-            {
-              std::snprintf(line,
-                            sizeof(line),
-                            "detached: contact time t_c = %.3g [%s]",
-                            detachment.detachment_time(),
-                            units.time_unit().c_str());
-              pcout << line;
-              if (units.physical())
-                {
-                  std::snprintf(line,
-                                sizeof(line),
-                                " = %.3g ms",
-                                detachment.detachment_time() * units.time_scale
-                                  * 1e3);
-                  pcout << line;
-                }
-              pcout << std::endl;
-            }
-          else
-            pcout << "not detached at the end" << std::endl;
-        }
+      if constexpr (with_cells<dim>)
+        if (adhesion)
+          {
+            const auto a = adhesion->summaries(fronts->cells());
+            for (unsigned int i = 0; i < a.size(); ++i)
+              {
+                std::snprintf(line,
+                              sizeof(line),
+                              "cell %u: %u bonded microvilli at the end; %u "
+                              "clusters formed after the start, %u broken, "
+                              "%u of them rearmost; first rupture at the "
+                              "trailing edge: %s\n",
+                              i,
+                              a[i].bonded,
+                              a[i].formed,
+                              a[i].ruptures,
+                              a[i].trailing_ruptures,
+                              a[i].ruptures == 0          ? "none" :
+                              a[i].first_rupture_trailing ? "yes" :
+                                                            "no");
+                pcout << line;
+              }
+            if (detachment.detached())
+              {
+                std::snprintf(line,
+                              sizeof(line),
+                              "detached: contact time t_c = %.3g [%s]",
+                              detachment.detachment_time(),
+                              units.time_unit().c_str());
+                pcout << line;
+                if (units.physical())
+                  {
+                    std::snprintf(line,
+                                  sizeof(line),
+                                  " = %.3g ms",
+                                  detachment.detachment_time()
+                                    * units.time_scale * 1e3);
+                    pcout << line;
+                  }
+                pcout << std::endl;
+              }
+            else
+              pcout << "not detached at the end" << std::endl;
+          }
       if (scene.checkpoint.print_final_state)
         print_final_state();
       if (scene.control.steady_state_tolerance > 0)
@@ -763,6 +786,28 @@ namespace cellfront
                         << solver->preconditioner_retries()
                         << " after a failed solve), wall time "
                         << wall_clock.wall_time() << " s" << std::endl;
+      // On several ranks: how the work divides (the summary table is rank
+      // 0's), the owned cells and each section's minimum, mean and maximum.
+      const MPI_Comm comm = scene.mpi_communicator;
+      if (Utilities::MPI::n_mpi_processes(comm) > 1 && !scene.control.quiet())
+        {
+          const auto cells = Utilities::MPI::min_max_avg(
+            static_cast<double>(triangulation.n_locally_owned_active_cells()),
+            comm);
+          scene.verbose_out << "Per rank: owned cells min " << cells.min
+                            << ", mean " << cells.avg << ", max " << cells.max;
+          if (!scene.material.constant())
+            {
+              const auto corrected = Utilities::MPI::min_max_avg(
+                static_cast<double>(solver->locally_corrected_cells()),
+                comm);
+              scene.verbose_out << "; cells with momentum corrections min "
+                                << corrected.min << ", mean " << corrected.avg
+                                << ", max " << corrected.max;
+            }
+          scene.verbose_out << std::endl;
+          timer.print_wall_time_statistics(comm);
+        }
     }
 
 
@@ -809,25 +854,34 @@ namespace cellfront
       AssertThrow(magic == "cellfront checkpoint 2",
                   ExcMessage("not a cellfront checkpoint (state.bin)."));
       same(static_cast<unsigned int>(dim), "dimension");
-      same(static_cast<unsigned int>(fronts ? fronts->cells().size() : 0),
-           "number of cells");
-      same(static_cast<unsigned long long>(
-             fronts ? front::all_markers(fronts->cells()).size() : 0),
-           "number of markers");
+      unsigned int       n_cells   = 0;
+      unsigned long long n_markers = 0;
+      if constexpr (with_cells<dim>)
+        if (fronts)
+          {
+            n_cells   = fronts->cells().size();
+            n_markers = front::all_markers(fronts->cells()).size();
+          }
+      same(n_cells, "number of cells");
+      same(n_markers, "number of markers");
       same(static_cast<unsigned int>(adhesion != nullptr), "adhesion (on/off)");
       same(static_cast<unsigned int>(band != nullptr), "front band (on/off)");
 
       solver->serialize_scalars(ar);
       ar(clock);
-      if (fronts)
-        ar(*fronts);
-      if (adhesion)
-        ar(*adhesion);
-      if (band)
-        ar(*band);
+      if constexpr (with_cells<dim>)
+        if (fronts)
+          ar(*fronts);
+      if constexpr (with_cells<dim>)
+        if (adhesion)
+          ar(*adhesion);
+      if constexpr (with_cells<dim>)
+        if (band)
+          ar(*band);
       ar(detachment);
-      if (cell_diagnostics)
-        ar(*cell_diagnostics);
+      if constexpr (with_cells<dim>)
+        if (cell_diagnostics)
+          ar(*cell_diagnostics);
       ar(fields, output_index, deformation_history, initial_energy);
     }
 
@@ -927,10 +981,12 @@ namespace cellfront
       // After the scalars: the constraints take the Dirichlet values at the
       // restored time.
       load_mesh_and_flow(folder);
-      if (fronts)
-        fronts->update_forces(adhesion.get());
-      if (cell_diagnostics)
-        cell_diagnostics->resume(output_index);
+      if constexpr (with_cells<dim>)
+        if (fronts)
+          fronts->update_forces(adhesion.get());
+      if constexpr (with_cells<dim>)
+        if (cell_diagnostics)
+          cell_diagnostics->resume(output_index);
       last_checkpoint_wall = wall_clock.wall_time();
       scene.pcout << "resumed from " << folder << " at step " << clock.steps()
                   << " (t = " << solver->time() << " ["
@@ -963,21 +1019,22 @@ namespace cellfront
                     norm(solver->velocity()),
                     norm(solver->pressure()));
       scene.pcout << line;
-      if (fronts)
-        {
-          double sx = 0., sy = 0.;
-          for (const auto &x : front::all_markers(fronts->cells()))
-            {
-              sx += x[0];
-              sy += x[1];
-            }
-          std::snprintf(line,
-                        sizeof(line),
-                        "final markers: sum x = %.17g, sum y = %.17g\n",
-                        sx,
-                        sy);
-          scene.pcout << line;
-        }
+      if constexpr (with_cells<dim>)
+        if (fronts)
+          {
+            double sx = 0., sy = 0.;
+            for (const auto &x : front::all_markers(fronts->cells()))
+              {
+                sx += x[0];
+                sy += x[1];
+              }
+            std::snprintf(line,
+                          sizeof(line),
+                          "final markers: sum x = %.17g, sum y = %.17g\n",
+                          sx,
+                          sy);
+            scene.pcout << line;
+          }
     }
 
 
@@ -1125,7 +1182,10 @@ namespace cellfront
           std::ostringstream table;
           passed = study.report(table);
           pcout << table.str();
-          if (!control.quiet())
+          // deal.II's tables take their rates against dofs as in 2D
+          // (ParsedConvergenceTable has no dimension): 2D only; the table
+          // above has the rates per mesh halving in any dimension.
+          if (!control.quiet() && dim == 2)
             {
               verbose_out << "\ndeal.II convergence tables (solver units):\n";
               if (Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
@@ -1139,5 +1199,6 @@ namespace cellfront
     }
 
     template class Scene<2>;
+    template class Scene<3>;
   } // namespace scene
 } // namespace cellfront

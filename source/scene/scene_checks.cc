@@ -135,7 +135,10 @@ namespace cellfront
     void
     Scene<dim>::check_before_work()
     {
-      static_assert(dim == 2, "The checks are two-dimensional for now.");
+      AssertThrow(dim == 2 || cell_population.empty(),
+                  ExcMessage("cells/shape with dimension = 3: cells in 3D "
+                             "are not implemented yet; 3D scenes are "
+                             "flow-only (cells/shape = none)."));
       // Scales and derived quantities: finite and representable.
       units.check();
       check_solver_value(
@@ -248,7 +251,7 @@ namespace cellfront
       const double h = mesh.cell_size(finest_level, units);
 
       std::vector<front::Cell<dim>> cells;
-      if (!cell_population.empty())
+      if (dim == 2 && !cell_population.empty())
         try
           {
             cells = cell_population.create(units);
@@ -261,10 +264,12 @@ namespace cellfront
           }
 
       {
-        const unsigned int k             = flow_parameters.velocity_degree;
-        const double       dofs_per_cell = dim * k * k + (k - 1.) * (k - 1.);
-        double             n_cells       = 0.;
-        std::string        entry, how;
+        const unsigned int k = flow_parameters.velocity_degree;
+        // Taylor-Hood Q_k/Q_{k-1}: about dim k^dim + (k-1)^dim per cell.
+        const double dofs_per_cell
+          = dim * std::pow(k, dim) + std::pow(k - 1., dim);
+        double      n_cells = 0.;
+        std::string entry, how;
         if (adaptation.front_band())
           {
             const unsigned int base_level
@@ -277,13 +282,14 @@ namespace cellfront
                  + coupling_parameters.band_margin + 1.)
                 * h;
             double band_cells = 0.;
-            front::for_each_front(cells,
-                                  [&](const front::Front<dim> &f,
-                                      const front::MembraneMechanics &) {
-                                    band_cells += 2. * 2. * width
-                                                  * perimeter(f.positions())
-                                                  / (h * h);
-                                  });
+            if constexpr (dim == 2)
+              front::for_each_front(cells,
+                                    [&](const front::Front<dim> &f,
+                                        const front::MembraneMechanics &) {
+                                      band_cells += 2. * 2. * width
+                                                    * perimeter(f.positions())
+                                                    / (h * h);
+                                    });
             n_cells = mesh.estimated_cells(base_level) + band_cells;
             entry   = "mesh adaptation/maximum level = "
                     + std::to_string(adaptation.maximum_level);
@@ -322,94 +328,112 @@ namespace cellfront
       }
 
       // The cells against the channel and each other.
-      if (!cells.empty())
-        {
-          const double       L     = mesh.length(units);
-          const double       H     = mesh.height(units);
-          const double       s     = units.length_scale;
-          const std::string  u     = units.physical() ? " [um]" : "";
-          const std::string &wall  = adhesion_parameters.ligand_wall;
-          const std::string  where = cell_population.position_entry();
-          for (unsigned int i = 0; i < cells.size(); ++i)
-            {
-              const auto  &x    = cells[i].membrane.positions();
-              const double area = std::abs(cells[i].membrane.area());
-              const double r    = std::sqrt(area / M_PI);
-              double x0 = x[0][0], x1 = x[0][0], y0 = x[0][1], y1 = x[0][1];
-              for (const auto &p : x)
-                {
-                  x0 = std::min(x0, p[0]);
-                  x1 = std::max(x1, p[0]);
-                  y0 = std::min(y0, p[1]);
-                  y1 = std::max(y1, p[1]);
-                }
-              const std::string cell
-                = "cell " + std::to_string(i) + " (its membrane spans x in ["
-                  + str(x0 * s) + ", " + str(x1 * s) + "], y in [" + str(y0 * s)
-                  + ", " + str(y1 * s) + "]" + u + ")";
-              const std::string cell_text = where + ": " + cell;
-              AssertThrow(h <= 0.5 * r,
-                          ExcMessage(
-                            "mesh/coarse cell size and the refinement levels "
-                            "give finest cells of h = "
-                            + str(h * s) + u + " at the fronts, too coarse for "
-                            + cell_text + " of radius " + str(r * s) + u
-                            + ": the allowed range is h <= radius / 2 (refine "
-                              "the mesh or the mesh adaptation/maximum "
-                              "level)."));
-              std::string side;
-              if (x0 < h)
-                side = "the inlet (x = 0)";
-              else if (x1 > L - h)
-                side = "the outlet (x = " + str(L * s) + ")";
-              else if (wall == "bottom" ? y0 < 0. : y0 < h)
-                side = "the bottom wall (y = 0)";
-              else if (wall == "top" ? y1 > H : y1 > H - h)
-                side = "the top wall (y = " + str(H * s) + ")";
-              AssertThrow(side.empty(),
-                          ExcMessage(
-                            cell_text + " reaches " + side
-                            + "; every cell must lie inside the channel [0, "
-                            + str(L * s) + "] x [0, " + str(H * s) + "]" + u
-                            + ", at least one finest mesh cell (h = "
-                            + str(h * s) + u
-                            + ") from every side except the ligand wall "
-                            + "(adhesion/ligand wall = " + wall
-                            + "), which it may touch."));
-              if (cells[i].nucleus)
-                {
-                  const auto &n = cells[i].nucleus->positions();
-                  AssertThrow(inside(n[0], x) && !polygons_meet(n, x),
-                              ExcMessage(
-                                "cells/nucleus area fraction: the nucleus of "
-                                + cell
-                                + " crosses or touches its "
-                                  "membrane; the nucleus must lie "
-                                  "inside its cell (use a smaller "
-                                  "fraction or a rounder cell)."));
-                }
-              for (unsigned int j = 0; j < i; ++j)
-                AssertThrow(!polygons_overlap(x, cells[j].membrane.positions()),
-                            ExcMessage(cell_text + " overlaps cell "
-                                       + std::to_string(j)
-                                       + "; cells must not overlap or "
-                                         "touch."));
-            }
-        }
+      if constexpr (dim == 2)
+        if (!cells.empty())
+          {
+            const double       L     = mesh.length(units);
+            const double       H     = mesh.height(units);
+            const double       s     = units.length_scale;
+            const std::string  u     = units.physical() ? " [um]" : "";
+            const std::string &wall  = adhesion_parameters.ligand_wall;
+            const std::string  where = cell_population.position_entry();
+            for (unsigned int i = 0; i < cells.size(); ++i)
+              {
+                const auto  &x    = cells[i].membrane.positions();
+                const double area = std::abs(cells[i].membrane.area());
+                const double r    = std::sqrt(area / M_PI);
+                double x0 = x[0][0], x1 = x[0][0], y0 = x[0][1], y1 = x[0][1];
+                for (const auto &p : x)
+                  {
+                    x0 = std::min(x0, p[0]);
+                    x1 = std::max(x1, p[0]);
+                    y0 = std::min(y0, p[1]);
+                    y1 = std::max(y1, p[1]);
+                  }
+                const std::string cell
+                  = "cell " + std::to_string(i) + " (its membrane spans x in ["
+                    + str(x0 * s) + ", " + str(x1 * s) + "], y in ["
+                    + str(y0 * s) + ", " + str(y1 * s) + "]" + u + ")";
+                const std::string cell_text = where + ": " + cell;
+                AssertThrow(
+                  h <= 0.5 * r,
+                  ExcMessage("mesh/coarse cell size and the refinement levels "
+                             "give finest cells of h = "
+                             + str(h * s) + u
+                             + " at the fronts, too coarse for " + cell_text
+                             + " of radius " + str(r * s) + u
+                             + ": the allowed range is h <= radius / 2 (refine "
+                               "the mesh or the mesh adaptation/maximum "
+                               "level)."));
+                std::string side;
+                if (x0 < h)
+                  side = "the inlet (x = 0)";
+                else if (x1 > L - h)
+                  side = "the outlet (x = " + str(L * s) + ")";
+                else if (wall == "bottom" ? y0 < 0. : y0 < h)
+                  side = "the bottom wall (y = 0)";
+                else if (wall == "top" ? y1 > H : y1 > H - h)
+                  side = "the top wall (y = " + str(H * s) + ")";
+                AssertThrow(side.empty(),
+                            ExcMessage(
+                              cell_text + " reaches " + side
+                              + "; every cell must lie inside the channel [0, "
+                              + str(L * s) + "] x [0, " + str(H * s) + "]" + u
+                              + ", at least one finest mesh cell (h = "
+                              + str(h * s) + u
+                              + ") from every side except the ligand wall "
+                              + "(adhesion/ligand wall = " + wall
+                              + "), which it may touch."));
+                if (cells[i].nucleus)
+                  {
+                    const auto &n = cells[i].nucleus->positions();
+                    AssertThrow(inside(n[0], x) && !polygons_meet(n, x),
+                                ExcMessage(
+                                  "cells/nucleus area fraction: the nucleus of "
+                                  + cell
+                                  + " crosses or touches its "
+                                    "membrane; the nucleus must lie "
+                                    "inside its cell (use a smaller "
+                                    "fraction or a rounder cell)."));
+                  }
+                for (unsigned int j = 0; j < i; ++j)
+                  AssertThrow(
+                    !polygons_overlap(x, cells[j].membrane.positions()),
+                    ExcMessage(cell_text + " overlaps cell " + std::to_string(j)
+                               + "; cells must not overlap or "
+                                 "touch."));
+              }
+          }
 
       // Every user function, at a few points of the channel (the file's
       // units) at the start and end time.
       {
-        const double            L = mesh.length(units) * units.length_scale;
-        const double            H = mesh.height(units) * units.length_scale;
+        const double L = mesh.length(units) * units.length_scale;
+        const double H = mesh.height(units) * units.length_scale;
+        // In 3D on the mid-plane z = W/2 and on the front and back sides.
+        const double            W = mesh.width(units) * units.length_scale;
         std::vector<Point<dim>> points;
+        const auto              add =
+          [&points, W](const double x, const double y, const double fz = 0.5) {
+            Point<dim> p;
+            p[0] = x;
+            p[1] = y;
+            if constexpr (dim == 3)
+              p[2] = fz * W;
+            points.push_back(p);
+          };
         for (const double fx : {0.25, 0.5, 0.75})
           for (const double fy : {0.25, 0.5, 0.75})
-            points.emplace_back(fx * L, fy * H);
-        points.emplace_back(0., 0.5 * H);
-        points.emplace_back(L, 0.5 * H);
-        points.emplace_back(0.5 * L, 0.);
-        points.emplace_back(0.5 * L, H);
+            add(fx * L, fy * H);
+        add(0., 0.5 * H);
+        add(L, 0.5 * H);
+        add(0.5 * L, 0.);
+        add(0.5 * L, H);
+        if (dim == 3)
+          {
+            add(0.5 * L, 0.5 * H, 0.);
+            add(0.5 * L, 0.5 * H, 1.);
+          }
         const std::vector<double> times
           = {control.start_time, control.end_time};
         initial_velocity.check(points, {control.start_time});
@@ -526,5 +550,9 @@ namespace cellfront
     Scene<2>::check_before_work();
     template void
     Scene<2>::prepare_output_directory();
+    template void
+    Scene<3>::check_before_work();
+    template void
+    Scene<3>::prepare_output_directory();
   } // namespace scene
 } // namespace cellfront

@@ -13,10 +13,12 @@ namespace cellfront
   class Units;
 
   /**
-   * The channel [0, L] x [0, H] and its coarse mesh. Boundary ids follow the
-   * sides: 0 inlet (x = 0), 1 outlet (x = L), 2 bottom wall (y = 0), 3 top
-   * wall (y = H). Coarse cells are square (or nearly so): the coarse mesh has
-   * round(L/h0) x round(H/h0) cells for the coarse cell size h0.
+   * The channel [0, L] x [0, H] (x [0, W] in 3D) and its coarse mesh.
+   * Boundary ids follow the sides: 0 inlet (x = 0), 1 outlet (x = L), 2
+   * bottom wall (y = 0), 3 top wall (y = H), and in 3D 4 front (z = 0) and 5
+   * back (z = W). Coarse cells are square (cubes, or nearly so): the coarse
+   * mesh has round(L/h0) x round(H/h0) (x round(W/h0)) cells for the coarse
+   * cell size h0.
    */
   template <int dim>
   class ChannelMesh : public dealii::ParameterAcceptor
@@ -30,23 +32,29 @@ namespace cellfront
       inlet  = 0,
       outlet = 1,
       bottom = 2,
-      top    = 3
+      top    = 3,
+      front  = 4,
+      back   = 5
     };
 
-    /// Build the mesh in solver units: coarse grid, periodicity (when
-    /// periodic_in_x), global refinement plus `extra_global_refinements`,
-    /// then the local pre-refinement box.
+    /// Build the mesh in solver units: coarse grid, periodicity in the
+    /// `periodic_directions` (0: inlet-outlet, 2: front-back), global
+    /// refinement plus `extra_global_refinements`, then the local
+    /// pre-refinement box.
     void
     create(dealii::parallel::distributed::Triangulation<dim> &tria,
            const Units                                       &units,
-           const bool                                         periodic_in_x,
-           const unsigned int extra_global_refinements) const;
+           const std::vector<unsigned int> &periodic_directions,
+           const unsigned int               extra_global_refinements) const;
 
     /// Channel length and height in solver units.
     double
     length(const Units &units) const;
     double
     height(const Units &units) const;
+    /// Channel width (3D only) in solver units.
+    double
+    width(const Units &units) const;
 
     /// Edge length of the cells of a refinement level, in solver units.
     double
@@ -63,6 +71,7 @@ namespace cellfront
   private:
     double              channel_length   = 10.;
     double              channel_height   = 6.;
+    double              channel_width    = 6.;
     double              coarse_cell_size = 1.;
     std::vector<double> pre_refinement_box;
     unsigned int        pre_refinement_steps = 0;

@@ -20,19 +20,22 @@ namespace cellfront
   namespace flow
   {
     /**
-     * Velocity boundary conditions on the four sides of the channel (ids as in
-     * ChannelMesh: 0 inlet, 1 outlet, 2 bottom, 3 top). Each side has a type:
+     * Velocity boundary conditions on the sides of the channel (ids as in
+     * ChannelMesh: 0 inlet, 1 outlet, 2 bottom, 3 top, and in 3D 4 front, 5
+     * back). Each side has a type:
      *
      * - no-slip: u = 0.
      * - velocity: u = g(x, t) from the side's 'velocity' function (moving
      *   walls, manufactured solutions), in the file's units.
      * - poiseuille: u = (y (1 - y/H) r(t), 0) in solver units, i.e. wall shear
      *   rate k (the units' shear rate in physical mode, 1 otherwise), with
-     *   the ramp r(t) = (1 - cos(pi t / t_r)) / 2 for t < t_r, 1 after.
+     *   the ramp r(t) = (1 - cos(pi t / t_r)) / 2 for t < t_r, 1 after (the
+     *   plane-channel profile, also in 3D).
      * - traction-free: (2 mu eps(u) - p I) n = 0.
      * - do-nothing: (mu grad u - p I) n = 0, for which fully developed
      *   Poiseuille flow is exact.
-     * - periodic: inlet and outlet both periodic (x-periodicity).
+     * - periodic: both sides of a pair periodic, inlet with outlet
+     *   (x-periodicity) or front with back (z-periodicity, 3D).
      */
     template <int dim>
     class BoundaryConditions : public dealii::ParameterAcceptor
@@ -59,10 +62,24 @@ namespace cellfront
         return types[side];
       }
 
+      /// Sides of the channel: 2 dim.
+      static constexpr unsigned int n_sides = 2 * dim;
+
       bool
       periodic_in_x() const
       {
         return types[0] == Type::periodic;
+      }
+      /// The periodic directions: 0 (inlet-outlet), 2 (front-back, 3D); the
+      /// sides of direction d are 2 d and 2 d + 1.
+      std::vector<unsigned int>
+      periodic_directions() const
+      {
+        std::vector<unsigned int> d;
+        for (unsigned int s = 0; s < n_sides; s += 2)
+          if (types[s] == Type::periodic)
+            d.push_back(s / 2);
+        return d;
       }
 
       /// True when no side is open: pressure is then fixed up to a constant.
@@ -100,9 +117,9 @@ namespace cellfront
       ramp(const double time) const;
 
     private:
-      std::array<std::string, 4> type_names;
-      std::array<Type, 4>        types;
-      double                     ramp_time = 0.;
+      std::array<std::string, n_sides> type_names;
+      std::array<Type, n_sides>        types;
+      double                           ramp_time = 0.;
 
       mutable std::vector<std::unique_ptr<UserFunction<dim>>>
         velocity_functions;

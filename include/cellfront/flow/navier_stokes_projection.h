@@ -267,6 +267,12 @@ namespace cellfront
       {
         return last_corrected_cells;
       }
+      /// The same, on this rank only (the load balance of parallel runs).
+      unsigned int
+      locally_corrected_cells() const
+      {
+        return last_locally_corrected_cells;
+      }
       /// How many times the background momentum matrix was assembled.
       unsigned int
       background_assemblies() const
@@ -404,6 +410,7 @@ namespace cellfront
       double                                 momentum_background_mass  = 0.;
       unsigned int                           n_background_assemblies   = 0;
       unsigned int                           last_corrected_cells      = 0;
+      unsigned int                           last_locally_corrected_cells = 0;
       /// The momentum matrix the AMG was built from: ML keeps a pointer to
       /// its fine-level matrix, and its smoothers' diagonal and eigenvalue
       /// bounds belong to that matrix. A reused AMG thus stays a consistent
