@@ -110,11 +110,15 @@ class Parameter:
         return self.lower is not None
 
 
-# Modulus conventions: the membrane law and the factor on the paper's Eh.
+# Modulus conventions: the membrane law and cells/stiffness convention, with
+# the paper's Eh as cells/membrane stiffness.
 # eq12: Eq. 12 literally, neo-Hookean with Eh (small-strain modulus 3 Eh).
-# bp: small-strain modulus Eh, which the paper's claimed 4.6 % agreement
-# with Breyiannis & Pozrikidis implies (issue "Capsule validation").
-MODULUS_CONVENTIONS = {"eq12": ("neo-Hookean", 1.0), "bp": ("neo-Hookean", 1.0 / 3.0)}
+# bp: small-strain modulus Eh (the law parameter Eh/3), which the paper's
+# claimed 4.6 % agreement with Breyiannis & Pozrikidis implies (issue
+# "Capsule validation"). Sets run before this parameter existed set the
+# stiffness to 83.3333 instead: the same law to 4e-7.
+MODULUS_CONVENTIONS = {"eq12": ("neo-Hookean", "law parameter"),
+                       "bp": ("neo-Hookean", "small-strain modulus")}
 
 PARAMETERS = [
     Parameter("N_mv", "adhesion/number of microvilli", 60, (40, 60, 90),
@@ -125,7 +129,7 @@ PARAMETERS = [
               meaning="depth spacing of the microvilli [um]"),
     Parameter("modulus", "cells/membrane stiffness", "eq12", ("eq12", "bp"),
               meaning="membrane modulus convention (" + ", ".join(
-                  f"{k}: {law}, {f:.3g} x Eh" for k, (law, f)
+                  f"{k}: {law}, Eh the {c}" for k, (law, c)
                   in MODULUS_CONVENTIONS.items()) + ")"),
     Parameter("chord", "cells/contact chord", 6.5, (6.5,),
               lower=3.25, upper=9.75, step=0.65,
@@ -157,14 +161,15 @@ def set_key(values):
 
 
 def parameter_overrides(values, level):
-    law, factor = MODULUS_CONVENTIONS[values["modulus"]]
+    law, convention = MODULUS_CONVENTIONS[values["modulus"]]
     overrides = {
         "adhesion/number of microvilli": values["N_mv"],
         "adhesion/depth spacing": values["d"],
         "adhesion/formation tolerance": values["tolerance"],
         "cells/contact chord": values["chord"],
         "cells/membrane law": law,
-        "cells/membrane stiffness": f"{PAPER_EH * factor:.6g}",
+        "cells/membrane stiffness": f"{PAPER_EH:.6g}",
+        "cells/stiffness convention": convention,
         "mesh adaptation/maximum level": level,
         "cells/number of markers": int(round(REFERENCE_MARKERS * 2.0 ** (level - 4))),
     }

@@ -104,6 +104,20 @@ namespace cellfront
                     "B&P, G_s of Skalak) [uN/m or -].",
                     this->prm,
                     Patterns::Double(1e-300));
+      add_parameter(
+        "stiffness convention",
+        stiffness_convention,
+        "What the membrane and nucleus stiffness mean. law parameter: Eh "
+        "enters the law as written (neo-Hookean, Eq. 12: small-strain "
+        "modulus dT/deps = 3 Eh). small-strain modulus: Eh is the law's "
+        "small-strain modulus dT/deps at rest, i.e. the law parameter is Eh "
+        "divided by the law's factor (3 for neo-Hookean, 1 for Hookean, "
+        "2 (1 + C) for Skalak). The paper's claimed 4.6% agreement with "
+        "Breyiannis & Pozrikidis (2000) needs the second "
+        "(doc/capsule_shear.md), and the calibration against the paper's "
+        "detachment numbers chose it (doc/detachment.md).",
+        this->prm,
+        Patterns::Selection("law parameter|small-strain modulus"));
       add_parameter("nucleus stiffness",
                     nucleus_stiffness,
                     "Eh of the nuclear membrane [uN/m or -]; 0: that of the "
@@ -223,17 +237,26 @@ namespace cellfront
           const double R             = radius / L;
           const double tension_scale = units.stress_scale * units.length_scale;
           const double bending_scale = tension_scale * L * L;
+          // A stiffness in solver units for the law called `law`: the law
+          // parameter itself, or the small-strain modulus divided by the
+          // law's dT/deps at rest per unit parameter.
+          const auto law_with
+            = [&](const std::string &law, const double stiffness) {
+                double parameter = stiffness / tension_scale;
+                if (stiffness_convention == "small-strain modulus")
+                  parameter /= create_membrane_law(law, 1., skalak_c)
+                                 ->tension_derivative(1.);
+                return create_membrane_law(law, parameter, skalak_c);
+              };
+          const std::string nucleus_law_name
+            = nucleus_law == "same as cell" ? membrane_law : nucleus_law;
           const MembraneMechanics membrane_mechanics{
-            create_membrane_law(membrane_law,
-                                membrane_stiffness / tension_scale,
-                                skalak_c),
+            law_with(membrane_law, membrane_stiffness),
             bending_rigidity / bending_scale};
           const MembraneMechanics nucleus_mechanics{
-            create_membrane_law(
-              nucleus_law == "same as cell" ? membrane_law : nucleus_law,
-              (nucleus_stiffness > 0 ? nucleus_stiffness : membrane_stiffness)
-                / tension_scale,
-              skalak_c),
+            law_with(nucleus_law_name,
+                     nucleus_stiffness > 0 ? nucleus_stiffness :
+                                             membrane_stiffness),
             nucleus_bending / bending_scale};
 
           std::vector<std::vector<Point<dim>>> shapes;

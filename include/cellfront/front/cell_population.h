@@ -138,19 +138,20 @@ namespace cellfront
       std::string                      shape = "none";
       std::vector<std::vector<double>> centres;
       std::vector<std::string>         marker_files;
-      double                           radius             = 6.5;
-      unsigned int                     n_markers          = 128;
-      double                           contact_chord      = 6.5;
-      double                           flat_height        = 0.6;
-      bool                             nucleus            = false;
-      double                           nucleus_fraction   = 0.44;
-      double                           membrane_stiffness = 250.;
-      double                           nucleus_stiffness  = 0.;
-      std::string                      membrane_law       = "neo-Hookean";
-      std::string                      nucleus_law        = "same as cell";
-      double                           skalak_c           = 1.;
-      double                           bending_rigidity   = 0.;
-      double                           nucleus_bending    = 0.;
+      double                           radius               = 6.5;
+      unsigned int                     n_markers            = 128;
+      double                           contact_chord        = 6.5;
+      double                           flat_height          = 0.6;
+      bool                             nucleus              = false;
+      double                           nucleus_fraction     = 0.44;
+      double                           membrane_stiffness   = 250.;
+      double                           nucleus_stiffness    = 0.;
+      std::string                      membrane_law         = "neo-Hookean";
+      std::string                      nucleus_law          = "same as cell";
+      double                           skalak_c             = 1.;
+      std::string                      stiffness_convention = "law parameter";
+      double                           bending_rigidity     = 0.;
+      double                           nucleus_bending      = 0.;
     };
   } // namespace front
 } // namespace cellfront
