@@ -1,5 +1,6 @@
 // Front-fluid transfer on a distributed Q2 mesh with hanging nodes, for both
-// coupling methods (the regularized delta with each kernel): spreading
+// coupling methods (the regularized delta with each kernel), in 2D (markers
+// on a circle) and 3D (on a sphere; the tensor-product kernels): spreading
 // conserves the total force, interpolation of a linear velocity field and its
 // gradient is exact, and spreading is the adjoint of interpolation (same
 // weights). (The indicator functions are tested in indicators.cc.)
@@ -25,16 +26,32 @@
 using namespace dealii;
 using namespace cellfront;
 
-class LinearVelocity : public Function<2>
+// u = b + A x with A = [[2, -1, 0.5], [-1, 0.5, 1], [0.25, -0.5, -1]] (its
+// leading dim x dim block) and b = (1, 3, -2).
+template <int dim>
+Tensor<2, dim>
+velocity_gradient()
+{
+  const double   a[3][3] = {{2., -1., 0.5}, {-1., 0.5, 1.}, {0.25, -0.5, -1.}};
+  Tensor<2, dim> A;
+  for (unsigned int i = 0; i < dim; ++i)
+    for (unsigned int j = 0; j < dim; ++j)
+      A[i][j] = a[i][j];
+  return A;
+}
+
+template <int dim>
+class LinearVelocity : public Function<dim>
 {
 public:
   LinearVelocity()
-    : Function<2>(2)
+    : Function<dim>(dim)
   {}
   double
-  value(const Point<2> &p, const unsigned int c) const override
+  value(const Point<dim> &p, const unsigned int c) const override
   {
-    return c == 0 ? 1 + 2 * p[0] - p[1] : 3 - p[0] + 0.5 * p[1];
+    const double b[3] = {1., 3., -2.};
+    return b[c] + velocity_gradient<dim>()[c] * p;
   }
 };
 
@@ -48,26 +65,47 @@ check(const std::string &what, const bool ok)
   return ok;
 }
 
-int
-main(int argc, char **argv)
+// Markers on a circle (2D) or, by the golden-angle spiral, a sphere (3D).
+template <int dim>
+std::vector<Point<dim>>
+front_markers(const Point<dim> &centre, const double radius)
 {
-  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const MPI_Comm                   comm = MPI_COMM_WORLD;
-  const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
-  root_rank       = root;
-  bool ok         = true;
+  if constexpr (dim == 2)
+    return front::circle(centre, radius, 50);
+  else
+    {
+      const unsigned int      n = 200;
+      std::vector<Point<dim>> x;
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          const double z   = 1. - (2. * k + 1.) / n;
+          const double r   = std::sqrt(1. - z * z);
+          const double phi = k * M_PI * (3. - std::sqrt(5.));
+          x.push_back(
+            centre
+            + radius * Point<dim>(r * std::cos(phi), r * std::sin(phi), z));
+        }
+      return x;
+    }
+}
 
-  parallel::distributed::Triangulation<2> tria(comm);
+template <int dim>
+bool
+run(const MPI_Comm comm)
+{
+  bool ok = true;
+  // 2D: 16 x 16 cells, 3D: 8^3, the left half refined once more.
+  parallel::distributed::Triangulation<dim> tria(comm);
   GridGenerator::hyper_cube(tria, 0, 4);
-  tria.refine_global(3);
+  tria.refine_global(dim == 2 ? 3 : 2);
   // Refine the left half once more: the front crosses hanging nodes.
   for (const auto &cell : tria.active_cell_iterators())
     if (cell->is_locally_owned() && cell->center()[0] < 2.)
       cell->set_refine_flag();
   tria.execute_coarsening_and_refinement();
 
-  const FESystem<2> fe(FE_Q<2>(2), 2);
-  DoFHandler<2>     dofs(tria);
+  const FESystem<dim> fe(FE_Q<dim>(2), dim);
+  DoFHandler<dim>     dofs(tria);
   dofs.distribute_dofs(fe);
   IndexSet relevant;
   DoFTools::extract_locally_relevant_dofs(dofs, relevant);
@@ -77,24 +115,29 @@ main(int argc, char **argv)
 
   using VectorType = TrilinosWrappers::MPI::Vector;
   VectorType u_owned(dofs.locally_owned_dofs(), comm);
-  VectorTools::interpolate(dofs, LinearVelocity(), u_owned);
+  VectorTools::interpolate(dofs, LinearVelocity<dim>(), u_owned);
   constraints.distribute(u_owned);
   VectorType u(dofs.locally_owned_dofs(), relevant, comm);
   u = u_owned;
 
-  const auto markers = front::circle(Point<2>(2.03, 1.96), 0.7, 50);
-  std::vector<Tensor<1, 2>> F(markers.size());
-  Tensor<1, 2>              total_force;
+  Point<dim> centre;
+  for (unsigned int d = 0; d < dim; ++d)
+    centre[d] = 2.03 - 0.07 * d;
+  const auto markers = front_markers(centre, dim == 2 ? 0.7 : 1.1);
+  std::vector<Tensor<1, dim>> F(markers.size());
+  Tensor<1, dim>              total_force;
   for (unsigned int m = 0; m < markers.size(); ++m)
     {
-      F[m] = Tensor<1, 2>({std::sin(1. + m), std::cos(2. * m)});
+      for (unsigned int d = 0; d < dim; ++d)
+        F[m][d] = std::sin(1. + m + 2. * d) + 0.3 * std::cos(2. * m * (d + 1));
       total_force += F[m];
     }
+  const std::string where = dim == 2 ? "2D, " : "3D, ";
 
   // The regularized delta with its default (cosine) kernel and with the other
   // kernels by name, and the point evaluation.
-  using Method   = coupling::DeltaCoupling<2>::Method;
-  const double h = 4. / 16.; // finest cells
+  using Method   = typename coupling::DeltaCoupling<dim>::Method;
+  const double h = dim == 2 ? 4. / 16. : 4. / 8.; // finest cells
   for (const std::string name : {"regularized delta",
                                  "regularized delta, peskin 4-point",
                                  "regularized delta, roma 3-point",
@@ -106,40 +149,41 @@ main(int argc, char **argv)
       const std::string::size_type comma  = name.find(", ");
       const auto                   transfer_pointer
         = comma == std::string::npos ?
-            std::make_unique<coupling::DeltaCoupling<2>>(dofs,
-                                                         method,
-                                                         h / 2,
-                                                         4) :
-            std::make_unique<coupling::DeltaCoupling<2>>(
+            std::make_unique<coupling::DeltaCoupling<dim>>(dofs,
+                                                           method,
+                                                           h / 2,
+                                                           4) :
+            std::make_unique<coupling::DeltaCoupling<dim>>(
               dofs,
               method,
               h / 2,
               4,
               coupling::create_delta_kernel(name.substr(comma + 2)));
-      coupling::DeltaCoupling<2> &transfer = *transfer_pointer;
+      coupling::DeltaCoupling<dim> &transfer = *transfer_pointer;
       transfer.reinit(markers);
 
-      std::vector<Tensor<1, 2>> U;
+      std::vector<Tensor<1, dim>> U;
       transfer.interpolate(u, U);
       double max_error = 0;
       for (unsigned int m = 0; m < markers.size(); ++m)
-        for (unsigned int c = 0; c < 2; ++c)
+        for (unsigned int c = 0; c < dim; ++c)
           max_error
             = std::max(max_error,
                        std::abs(U[m][c]
-                                - LinearVelocity().value(markers[m], c)));
-      ok &= check(name + ": linear velocity interpolated exactly (1e-12)",
+                                - LinearVelocity<dim>().value(markers[m], c)));
+      ok &= check(where + name
+                    + ": linear velocity interpolated exactly (1e-12)",
                   max_error < 1e-12);
 
-      // Its gradient, [[2, -1], [-1, 0.5]], too (the same weights applied
-      // to grad u_h; the fluid stress profiles use it).
-      std::vector<Tensor<2, 2>> G;
+      // Its gradient A too (the same weights applied to grad u_h; the
+      // fluid stress profiles use it).
+      std::vector<Tensor<2, dim>> G;
       transfer.interpolate_gradient(u, G);
-      const Tensor<2, 2> exact({{2., -1.}, {-1., 0.5}});
-      double             max_gradient_error = 0;
+      const Tensor<2, dim> exact              = velocity_gradient<dim>();
+      double               max_gradient_error = 0;
       for (const auto &g : G)
         max_gradient_error = std::max(max_gradient_error, (g - exact).norm());
-      ok &= check(name + ": its gradient interpolated exactly (1e-10)",
+      ok &= check(where + name + ": its gradient interpolated exactly (1e-10)",
                   max_gradient_error < 1e-10);
 
       VectorType rhs(dofs.locally_owned_dofs(), comm);
@@ -148,24 +192,35 @@ main(int argc, char **argv)
       // Sum of the right-hand side per component: the force on the fluid.
       const std::vector<IndexSet> components
         = DoFTools::locally_owned_dofs_per_component(dofs);
-      Tensor<1, 2> spread_total;
-      for (unsigned int c = 0; c < 2; ++c)
+      Tensor<1, dim> spread_total;
+      for (unsigned int c = 0; c < dim; ++c)
         {
           double s = 0;
           for (const auto i : components[c])
             s += rhs(i);
           spread_total[c] = Utilities::MPI::sum(s, comm);
         }
-      ok &= check(name + ": total force conserved (1e-12)",
+      ok &= check(where + name + ": total force conserved (1e-12)",
                   (spread_total - total_force).norm() < 1e-12);
 
       double work_markers = 0;
       for (unsigned int m = 0; m < markers.size(); ++m)
         work_markers += F[m] * U[m];
       const double work_fluid = rhs * u_owned;
-      ok &= check(name + ": sum F.U(X) = u . rhs (adjoint, 1e-11)",
+      ok &= check(where + name + ": sum F.U(X) = u . rhs (adjoint, 1e-11)",
                   std::abs(work_markers - work_fluid) < 1e-11);
     }
 
+  return ok;
+}
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const MPI_Comm                   comm = MPI_COMM_WORLD;
+  root_rank = Utilities::MPI::this_mpi_process(comm) == 0;
+  bool ok   = run<2>(comm);
+  ok        = run<3>(comm) && ok;
   return ok ? 0 : 1;
 }
