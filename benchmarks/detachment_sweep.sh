@@ -30,6 +30,11 @@ jobs=2
 end=6e-3
 filter=.
 document=no
+# The base scene's microvillus count and depth spacing, for the table's
+# columns of the cases that do not change them (the calibrated defaults of
+# prm/detachment.prm; set these when the base is another scene).
+default_N=${DEFAULT_N:-90}
+default_d=${DEFAULT_D:-11}
 while getopts "b:o:j:e:c:d" opt; do
   case $opt in
     b) base=$(realpath "$OPTARG") ;;
@@ -54,7 +59,7 @@ cases() {
     echo "tau${tau}_ramped tau=$tau ramp=1e-3"
   done
   echo "Eh25 Eh=25"
-  echo "Eh2500 Eh=2500 dt=4e-7"
+  echo "Eh2500 Eh=2500"
   echo "mu1-1-1 mu1=1"
   echo "mu2-1-1 mu1=1 mu2=2"
   echo "mu8-4-1 mu1=4 mu2=8"
@@ -126,14 +131,14 @@ cases | { grep -E -- "$filter" || true; } | xargs -r -P "$jobs" -L 1 bash -c 'ru
   cases | while read -r label rest; do
     dir=$out/$label
     [ -f "$dir/log" ] || continue
-    tau=1.6 Eh=250 mu1=2 mu2= Hc=6 ramp=0 N=60 d=5
+    tau=1.6 Eh=250 mu1=2 mu2= Hc=6 ramp=0 N=$default_N d=$default_d
     for kv in $rest; do case ${kv%%=*} in dt | T) ;; *) eval "$kv" ;; esac; done
     log=$dir/log
     tc=$(grep -o "t_c = [0-9.e+-]* \[1/k\] = [0-9.e+-]* ms" "$log" | awk '{print $6}' || true)
     detached=$([ -n "$tc" ] && echo yes || echo no)
     start=$(grep -m1 "bonded microvilli at the start" "$log" | sed -E 's/cell 0: ([0-9]+) bonded .*, ([0-9]+) bonds/\1,\2/' || echo ",")
     ends=$(grep -m1 "clusters formed after the start" "$log" | sed -E 's/.*end; ([0-9]+) clusters formed after the start, ([0-9]+) broken.*/\2,\1/' || echo ",")
-    steps=$(grep -E "^Cycle 0: [0-9]+ steps" "$log" | sed -E 's/Cycle 0: ([0-9]+) steps, ([0-9]+) dofs.*/\1,\2/' || echo ",")
+    steps=$(grep -E "^Cycle 0: [0-9]+ steps" "$log" | sed -E 's/^Cycle 0: ([0-9]+) steps[^,]*, ([0-9]+) dofs.*/\1,\2/' || echo ",")
     if grep -q "error" "$log"; then steps="failed,"; fi
     shape=$(awk -F, '/^[0-9]/ && $4 == "membrane" { if ($11 > D) D = $11; u += $9; n++ }
                      END { printf "%.3f,%.0f", D, n ? u / n : 0 }' "$dir/cells.csv" 2>/dev/null || echo ",")
