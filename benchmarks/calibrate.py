@@ -37,7 +37,7 @@ then a one-at-a-time sensitivity around the best set.
 Outputs in OUT: runs.csv (one row per finished run, keyed by parameter set,
 level and scene: a killed calibration resumes without repeating them),
 runs/SET/SCENE/ (case.prm, log, cells.csv of each run), summary.md (the
-target table: target, achieved with the best set and with today's
+target table: target, achieved with the best set and with the uncalibrated
 defaults; the best set of each modulus convention; every evaluated set's
 penalties; the sensitivity table; the cost).
 
@@ -90,7 +90,8 @@ REFERENCE_MARKERS = 192  # markers at the scenes' level 4
 # The free parameters: one table. Numeric ones have bounds (the optimizer's
 # box), a step (the sensitivity step and the optimizer's initial simplex) and
 # a coarse grid; 'modulus' is a choice of convention, searched by the grid
-# only. N_mv's default grid values bracket today's 60, d's today's 5 um.
+# only. 'default' is the uncalibrated default (before 2026-12-15: 60
+# microvilli, d = 5 um, Eq. 12); prm/detachment.prm now holds the calibrated set.
 # --------------------------------------------------------------------------
 @dataclass(frozen=True)
 class Parameter:
@@ -615,9 +616,9 @@ def write_summary(path, calibration, defaults, best, per_convention, sensitivity
              "(the target table and the sensitivity are about it).",
              f"Best of every evaluated set, the sensitivity's included: {describe_set(overall[0])}; "
              f"objective {overall[1]:.3g}.",
-             f"Today's defaults: {describe_set(defaults[0])}; objective {defaults[1]:.3g}.", "",
+             f"The uncalibrated defaults (before 2026-12-15): {describe_set(defaults[0])}; objective {defaults[1]:.3g}.", "",
              "## Targets", "",
-             "| target | paper | achieved with the best set | penalty | met | achieved with today's defaults | penalty | met |",
+             "| target | paper | achieved with the best set | penalty | met | achieved with the uncalibrated defaults | penalty | met |",
              "|---|---|---|---|---|---|---|---|"]
     for t in targets:
         b, d = best[2][t.name], defaults[2][t.name]
@@ -712,7 +713,7 @@ def main():
         sets += [normalized(v) for v in cached]
 
     print(f"{len(PARAMETERS)} parameters, {len(targets)} targets, {len(calibration.scenes)} scenes per set, "
-          f"level {args.level}; grid of {len(grid)} sets (+ today's defaults)")
+          f"level {args.level}; grid of {len(grid)} sets (+ the uncalibrated defaults)")
     if args.dry_run:
         for v in sets:
             for s in calibration.scenes:

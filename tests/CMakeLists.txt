@@ -69,7 +69,8 @@ cellfront_script_test(capsule_shear.area_conservation area_conservation.sh
 cellfront_script_test(detachment.shear_threshold detachment_shear.sh
   cellfront "detachment checks: OK")
 # The default scene as calibrated (benchmarks/calibrate.sh): attached for
-# 6 ms at 0.4 Pa, detached at 1.6 Pa, at its own resolution (about 100 CPU s).
+# 6 ms at 0.4 Pa, and at 1.0 Pa in a 9R channel detached within 10% of the
+# paper's 6.0 ms, at its own resolution (about 70 CPU s).
 cellfront_script_test(detachment.calibrated_default calibrated_default.sh
   cellfront "calibrated default checks: OK")
 

@@ -23,7 +23,7 @@ namespace cellfront
     unsigned int maximum_retries                  = 3;
     double       membrane_stability               = 8.;
     double       semi_implicit_membrane_stability = 16.;
-    double       bond_stability                   = 9.;
+    double       bond_stability                   = 4.5;
     double       maximum_cfl                      = 0.5;
     double       steady_state_tolerance           = 0.;
     unsigned int progress_interval                = 10;
