@@ -35,7 +35,8 @@ then a one-at-a-time sensitivity around the best set.
   --dry-run       print the runs and each scene's parameter file; run nothing
 
 Outputs in OUT: runs.csv (one row per finished run, keyed by parameter set,
-level and scene: a killed calibration resumes without repeating them),
+level and scene: a killed calibration resumes without repeating them; a
+failed run is repeated by the next call),
 runs/SET/SCENE/ (case.prm, log, cells.csv of each run), summary.md (the
 target table: target, achieved with the best set and with the uncalibrated
 defaults; the best set of each modulus convention; every evaluated set's
@@ -415,7 +416,11 @@ class Runner:
         if self.cache_file.exists():
             with open(self.cache_file) as f:
                 for row in csv.DictReader(f):
-                    self.cache[(row["set"], int(row["level"]), row["scene"])] = self.result_from_row(row)
+                    # A failed run is run again by the next call: its cause
+                    # (a parameter file edited under a running calibration,
+                    # a killed process) may be gone.
+                    if row["status"] != "failed":
+                        self.cache[(row["set"], int(row["level"]), row["scene"])] = self.result_from_row(row)
 
     @staticmethod
     def result_from_row(row):
