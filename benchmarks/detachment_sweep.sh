@@ -33,7 +33,7 @@ document=no
 # The base scene's microvillus count and depth spacing, for the table's
 # columns of the cases that do not change them (the calibrated defaults of
 # prm/detachment.prm; set these when the base is another scene).
-default_N=${DEFAULT_N:-90}
+default_N=${DEFAULT_N:-100}
 default_d=${DEFAULT_D:-11}
 while getopts "b:o:j:e:c:d" opt; do
   case $opt in

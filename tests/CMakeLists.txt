@@ -65,7 +65,7 @@ cellfront_script_test(capsule_shear.bp2000 bp2000_short.sh
 cellfront_script_test(capsule_shear.area_conservation area_conservation.sh
   cellfront "area checks: OK")
 # Detachment: bonds at the start, the trailing edge releases first, detached
-# at high shear (3.2 Pa) but not at low (0.4 Pa), from two short coarse runs.
+# at 1.6 Pa but not at 0.4 Pa, from two short coarse runs.
 cellfront_script_test(detachment.shear_threshold detachment_shear.sh
   cellfront "detachment checks: OK")
 # The default scene as calibrated (benchmarks/calibrate.sh): attached for

@@ -73,7 +73,8 @@ namespace cellfront
       "explicit bond force's limit (k_max: the largest stiffness of a bonded "
       "cluster, per unit depth; mu0: plasma). 0 disables it. Measured "
       "(doc/benchmarks/time_step.md): the cluster forces oscillate above "
-      "c_b = 6.1 with the calibrated default scene and above about 10 with "
+      "c_b = 6.1 with 90 microvilli, d = 11 um and the small-strain modulus, "
+      "and above about 10 with "
       "60 microvilli, d = 5 um and Eq. 12's modulus; 4.5 keeps a margin of "
       "1.35 below the lower.",
       this->prm,
