@@ -1,0 +1,168 @@
+#pragma once
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <array>
+#include <vector>
+
+namespace cellfront
+{
+  namespace front
+  {
+    class SurfaceLaw;
+
+    /**
+     * A closed, oriented triangulated surface in 3D: the Lagrangian membrane
+     * of a 3D cell. Vertices are the markers; every triangle lists its
+     * vertices counter-clockwise seen from outside, so that the enclosed
+     * volume is positive. Linear triangles carry the membrane mechanics
+     * (constant strain per triangle, as in Charrier, Shrivastava & Wu 1989):
+     * simple, exactly the gradient of a discrete energy, and cheap per
+     * marker, which matters more for a front moved every step than the
+     * higher order of curved elements. doc/architecture.md ("Dimensions")
+     * says why this is not a deal.II Triangulation<2,3>.
+     */
+    class TriangulatedSurface
+    {
+    public:
+      using Triangle = std::array<unsigned int, 3>;
+
+      TriangulatedSurface(std::vector<dealii::Point<3>> vertices,
+                          std::vector<Triangle>         triangles);
+
+      unsigned int
+      n_vertices() const
+      {
+        return vertices.size();
+      }
+      unsigned int
+      n_triangles() const
+      {
+        return triangles.size();
+      }
+
+      const std::vector<dealii::Point<3>> &
+      positions() const
+      {
+        return vertices;
+      }
+      void
+      set_positions(const std::vector<dealii::Point<3>> &x);
+
+      const std::vector<Triangle> &
+      connectivity() const
+      {
+        return triangles;
+      }
+
+      /// Area-weighted outward normal of triangle t, |n| = its area.
+      dealii::Tensor<1, 3>
+      area_normal(const unsigned int t) const;
+
+      double
+      area() const;
+
+      /// Enclosed volume, (1/6) sum x0 . (x1 x x2).
+      double
+      volume() const;
+
+      /// Centroid of the enclosed volume.
+      dealii::Point<3>
+      centroid() const;
+
+      /// Longest edge.
+      double
+      longest_edge() const;
+
+      /// Unit vertex normals: the normalized sum of the area normals of the
+      /// vertex's triangles.
+      std::vector<dealii::Tensor<1, 3>>
+      vertex_normals() const;
+
+      /// Move every vertex by the same distance delta along its vertex
+      /// normal so that the enclosed volume becomes `target` (Newton on the
+      /// cubic V(delta), to round-off), the 3D analogue of
+      /// Front::restore_reference_area; returns delta.
+      double
+      restore_volume(const double target);
+
+    private:
+      std::vector<dealii::Point<3>> vertices;
+      std::vector<Triangle>         triangles;
+    };
+
+    /// A sphere of the given radius: the icosahedron, each triangle split
+    /// into four `subdivisions` times, the vertices projected onto the
+    /// sphere; 10 4^s + 2 vertices, 20 4^s triangles.
+    TriangulatedSurface
+    icosphere(const dealii::Point<3> &center,
+              const double            radius,
+              const unsigned int      subdivisions);
+
+    /// The sphere sitting on the plane y = y_wall + gap, cut flat by it
+    /// where it crosses (vertices below projected onto it) so that its
+    /// contact is a disk of diameter `contact_diameter` < 2 radius; the
+    /// center lies at height sqrt(radius^2 - contact_diameter^2 / 4) above
+    /// the plane, above the point `(x, z)` of `center` (whose y is ignored).
+    TriangulatedSurface
+    sphere_on_plane(const dealii::Point<3> &center,
+                    const double            radius,
+                    const double            contact_diameter,
+                    const double            plane_height,
+                    const unsigned int      subdivisions);
+
+    /**
+     * The reference state of a membrane: per triangle, its reference area
+     * A0 and the inverse of its reference metric (G_ab = E_a . E_b, E_1 and
+     * E_2 its edges from vertex 0), which is all the strain needs.
+     */
+    class SurfaceReference
+    {
+    public:
+      explicit SurfaceReference(const TriangulatedSurface &reference);
+
+      double
+      area(const unsigned int t) const
+      {
+        return areas[t];
+      }
+      /// (G^-1)_11, (G^-1)_12, (G^-1)_22.
+      const std::array<double, 3> &
+      inverse_metric(const unsigned int t) const
+      {
+        return inverse_metrics[t];
+      }
+      unsigned int
+      n_triangles() const
+      {
+        return areas.size();
+      }
+
+    private:
+      std::vector<double>                areas;
+      std::vector<std::array<double, 3>> inverse_metrics;
+    };
+
+    /// Principal stretches (l1 >= l2) of triangle t.
+    std::pair<double, double>
+    principal_stretches(const TriangulatedSurface &surface,
+                        const SurfaceReference    &reference,
+                        const unsigned int         t);
+
+    /// The discrete elastic energy sum_t A0_t W(I1_t, J_t).
+    double
+    surface_elastic_energy(const TriangulatedSurface &surface,
+                           const SurfaceReference    &reference,
+                           const SurfaceLaw          &law);
+
+    /// Nodal elastic forces on the fluid, minus the gradient of
+    /// surface_elastic_energy (exactly), added to `forces` (resized to the
+    /// vertices).
+    void
+    add_surface_elastic_forces(const TriangulatedSurface         &surface,
+                               const SurfaceReference            &reference,
+                               const SurfaceLaw                  &law,
+                               std::vector<dealii::Tensor<1, 3>> &forces);
+  } // namespace front
+} // namespace cellfront

@@ -1,0 +1,379 @@
+#include <cellfront/front/surface_law.h>
+#include <cellfront/front/triangulated_surface.h>
+
+#include <deal.II/base/exceptions.h>
+
+#include <cmath>
+#include <map>
+
+
+namespace cellfront
+{
+  namespace front
+  {
+    using namespace dealii;
+
+    TriangulatedSurface::TriangulatedSurface(std::vector<Point<3>> vertices,
+                                             std::vector<Triangle> triangles)
+      : vertices(std::move(vertices))
+      , triangles(std::move(triangles))
+    {
+      for (const auto &t : this->triangles)
+        for (const unsigned int v : t)
+          AssertThrow(v < this->vertices.size(),
+                      ExcMessage("a triangle names vertex " + std::to_string(v)
+                                 + " of only "
+                                 + std::to_string(this->vertices.size())
+                                 + "."));
+    }
+
+
+
+    void
+    TriangulatedSurface::set_positions(const std::vector<Point<3>> &x)
+    {
+      AssertDimension(x.size(), vertices.size());
+      vertices = x;
+    }
+
+
+
+    Tensor<1, 3>
+    TriangulatedSurface::area_normal(const unsigned int t) const
+    {
+      const auto &v = triangles[t];
+      return 0.5
+             * cross_product_3d(vertices[v[1]] - vertices[v[0]],
+                                vertices[v[2]] - vertices[v[0]]);
+    }
+
+
+
+    double
+    TriangulatedSurface::area() const
+    {
+      double a = 0;
+      for (unsigned int t = 0; t < triangles.size(); ++t)
+        a += area_normal(t).norm();
+      return a;
+    }
+
+
+
+    double
+    TriangulatedSurface::volume() const
+    {
+      // About the first vertex, not the origin: no cancellation for a cell
+      // far from x = 0.
+      const Point<3> o = vertices.empty() ? Point<3>() : vertices[0];
+      double         v = 0;
+      for (const auto &t : triangles)
+        v += (vertices[t[0]] - o)
+             * cross_product_3d(vertices[t[1]] - o, vertices[t[2]] - o);
+      return v / 6.;
+    }
+
+
+
+    Point<3>
+    TriangulatedSurface::centroid() const
+    {
+      const Point<3> o = vertices.empty() ? Point<3>() : vertices[0];
+      Tensor<1, 3>   moment;
+      double         v = 0;
+      for (const auto &t : triangles)
+        {
+          const Tensor<1, 3> a = vertices[t[0]] - o, b = vertices[t[1]] - o,
+                             c = vertices[t[2]] - o;
+          const double tet     = a * cross_product_3d(b, c) / 6.;
+          v += tet;
+          moment += tet * (a + b + c) / 4.;
+        }
+      return o + moment / v;
+    }
+
+
+
+    double
+    TriangulatedSurface::longest_edge() const
+    {
+      double l = 0;
+      for (const auto &t : triangles)
+        for (unsigned int i = 0; i < 3; ++i)
+          l = std::max(l, vertices[t[i]].distance(vertices[t[(i + 1) % 3]]));
+      return l;
+    }
+
+
+
+    std::vector<Tensor<1, 3>>
+    TriangulatedSurface::vertex_normals() const
+    {
+      std::vector<Tensor<1, 3>> n(vertices.size());
+      for (unsigned int t = 0; t < triangles.size(); ++t)
+        {
+          const Tensor<1, 3> a = area_normal(t);
+          for (const unsigned int v : triangles[t])
+            n[v] += a;
+        }
+      for (auto &m : n)
+        m /= m.norm();
+      return n;
+    }
+
+
+
+    double
+    TriangulatedSurface::restore_volume(const double target)
+    {
+      const std::vector<Tensor<1, 3>> n     = vertex_normals();
+      const std::vector<Point<3>>     x0    = vertices;
+      double                          delta = 0;
+      // dV/ddelta = sum_i n_i . dV/dx_i, dV/dx_i = (1/3) sum of the area
+      // normals of i's triangles. Quadratic convergence from delta = 0.
+      for (unsigned int it = 0; it < 20; ++it)
+        {
+          const double residual = volume() - target;
+          if (std::abs(residual) <= 1e-14 * std::abs(target))
+            break;
+          double slope = 0;
+          for (unsigned int t = 0; t < triangles.size(); ++t)
+            {
+              const Tensor<1, 3> a = area_normal(t);
+              for (const unsigned int v : triangles[t])
+                slope += a * n[v] / 3.;
+            }
+          delta -= residual / slope;
+          for (unsigned int i = 0; i < vertices.size(); ++i)
+            vertices[i] = x0[i] + delta * n[i];
+        }
+      return delta;
+    }
+
+
+
+    TriangulatedSurface
+    sphere_on_plane(const Point<3>    &center,
+                    const double       radius,
+                    const double       contact_diameter,
+                    const double       plane_height,
+                    const unsigned int subdivisions)
+    {
+      AssertThrow(contact_diameter >= 0 && contact_diameter < 2. * radius,
+                  ExcMessage("the contact diameter must lie in [0, 2 R)."));
+      const double above = std::sqrt(
+        radius * radius - 0.25 * contact_diameter * contact_diameter);
+      const Point<3>        c(center[0], plane_height + above, center[2]);
+      TriangulatedSurface   s = icosphere(c, radius, subdivisions);
+      std::vector<Point<3>> x = s.positions();
+      for (auto &y : x)
+        y[1] = std::max(y[1], plane_height);
+      s.set_positions(x);
+      return s;
+    }
+
+
+
+    TriangulatedSurface
+    icosphere(const Point<3>    &center,
+              const double       radius,
+              const unsigned int subdivisions)
+    {
+      AssertThrow(radius > 0, ExcMessage("the sphere's radius must be > 0."));
+      const double                               p = 0.5 * (1. + std::sqrt(5.));
+      std::vector<Point<3>>                      x = {{-1, p, 0},
+                                                      {1, p, 0},
+                                                      {-1, -p, 0},
+                                                      {1, -p, 0},
+                                                      {0, -1, p},
+                                                      {0, 1, p},
+                                                      {0, -1, -p},
+                                                      {0, 1, -p},
+                                                      {p, 0, -1},
+                                                      {p, 0, 1},
+                                                      {-p, 0, -1},
+                                                      {-p, 0, 1}};
+      std::vector<TriangulatedSurface::Triangle> t
+        = {{{0, 11, 5}},  {{0, 5, 1}},  {{0, 1, 7}},  {{0, 7, 10}},
+           {{0, 10, 11}}, {{1, 5, 9}},  {{5, 11, 4}}, {{11, 10, 2}},
+           {{10, 7, 6}},  {{7, 1, 8}},  {{3, 9, 4}},  {{3, 4, 2}},
+           {{3, 2, 6}},   {{3, 6, 8}},  {{3, 8, 9}},  {{4, 9, 5}},
+           {{2, 4, 11}},  {{6, 2, 10}}, {{8, 6, 7}},  {{9, 8, 1}}};
+      const auto on_sphere = [](const Tensor<1, 3> &y) {
+        return Point<3>(y / y.norm());
+      };
+      for (auto &y : x)
+        y = on_sphere(y);
+      for (unsigned int s = 0; s < subdivisions; ++s)
+        {
+          std::map<std::pair<unsigned int, unsigned int>, unsigned int> middle;
+          const auto mid = [&](const unsigned int a, const unsigned int b) {
+            const auto key = std::minmax(a, b);
+            const auto it  = middle.find(key);
+            if (it != middle.end())
+              return it->second;
+            x.push_back(on_sphere(0.5 * (x[a] + x[b])));
+            middle[key] = x.size() - 1;
+            return static_cast<unsigned int>(x.size() - 1);
+          };
+          std::vector<TriangulatedSurface::Triangle> finer;
+          finer.reserve(4 * t.size());
+          for (const auto &f : t)
+            {
+              const unsigned int a = mid(f[0], f[1]), b = mid(f[1], f[2]),
+                                 c = mid(f[2], f[0]);
+              finer.push_back({{f[0], a, c}});
+              finer.push_back({{f[1], b, a}});
+              finer.push_back({{f[2], c, b}});
+              finer.push_back({{a, b, c}});
+            }
+          t = std::move(finer);
+        }
+      // Outward orientation, whatever the table's.
+      for (auto &f : t)
+        if (cross_product_3d(x[f[1]] - x[f[0]], x[f[2]] - x[f[0]])
+              * (x[f[0]] + x[f[1]] + x[f[2]])
+            < 0)
+          std::swap(f[1], f[2]);
+      for (auto &y : x)
+        y = center + radius * y;
+      return TriangulatedSurface(std::move(x), std::move(t));
+    }
+
+
+
+    namespace
+    {
+      /// Metric g_ab = e_a . e_b of a triangle's edges from vertex 0:
+      /// g11, g12, g22.
+      std::array<double, 3>
+      metric(const Tensor<1, 3> &e1, const Tensor<1, 3> &e2)
+      {
+        return {{e1 * e1, e1 * e2, e2 * e2}};
+      }
+
+      double
+      determinant(const std::array<double, 3> &g)
+      {
+        return g[0] * g[2] - g[1] * g[1];
+      }
+
+      std::pair<Tensor<1, 3>, Tensor<1, 3>>
+      edges(const TriangulatedSurface &s, const unsigned int t)
+      {
+        const auto &v = s.connectivity()[t];
+        const auto &x = s.positions();
+        return {x[v[1]] - x[v[0]], x[v[2]] - x[v[0]]};
+      }
+
+      /// I1 = tr(G^-1 g) and J = sqrt(det g / det G) of triangle t.
+      std::pair<double, double>
+      invariants(const std::array<double, 3> &G_inverse,
+                 const std::array<double, 3> &g,
+                 const double                 reference_area)
+      {
+        const double I1 = G_inverse[0] * g[0] + 2. * G_inverse[1] * g[1]
+                          + G_inverse[2] * g[2];
+        // det G = (2 A0)^2.
+        const double J
+          = std::sqrt(std::max(determinant(g), 0.)) / (2. * reference_area);
+        return {I1, J};
+      }
+    } // namespace
+
+
+
+    SurfaceReference::SurfaceReference(const TriangulatedSurface &reference)
+    {
+      areas.resize(reference.n_triangles());
+      inverse_metrics.resize(reference.n_triangles());
+      for (unsigned int t = 0; t < reference.n_triangles(); ++t)
+        {
+          const auto [E1, E2] = edges(reference, t);
+          const auto   G      = metric(E1, E2);
+          const double det    = determinant(G);
+          AssertThrow(det > 0,
+                      ExcMessage("reference triangle " + std::to_string(t)
+                                 + " is degenerate (zero area)."));
+          areas[t]           = 0.5 * std::sqrt(det);
+          inverse_metrics[t] = {{G[2] / det, -G[1] / det, G[0] / det}};
+        }
+    }
+
+
+
+    std::pair<double, double>
+    principal_stretches(const TriangulatedSurface &surface,
+                        const SurfaceReference    &reference,
+                        const unsigned int         t)
+    {
+      const auto [e1, e2] = edges(surface, t);
+      const auto [I1, J]  = invariants(reference.inverse_metric(t),
+                                      metric(e1, e2),
+                                      reference.area(t));
+      // l^2 solves l^4 - I1 l^2 + J^2 = 0.
+      const double root = std::sqrt(std::max(I1 * I1 - 4. * J * J, 0.));
+      return {std::sqrt(0.5 * (I1 + root)),
+              std::sqrt(std::max(0.5 * (I1 - root), 0.))};
+    }
+
+
+
+    double
+    surface_elastic_energy(const TriangulatedSurface &surface,
+                           const SurfaceReference    &reference,
+                           const SurfaceLaw          &law)
+    {
+      AssertDimension(surface.n_triangles(), reference.n_triangles());
+      double energy = 0;
+      for (unsigned int t = 0; t < surface.n_triangles(); ++t)
+        {
+          const auto [e1, e2] = edges(surface, t);
+          const auto [I1, J]  = invariants(reference.inverse_metric(t),
+                                          metric(e1, e2),
+                                          reference.area(t));
+          energy += reference.area(t) * law.energy_density(I1, J);
+        }
+      return energy;
+    }
+
+
+
+    void
+    add_surface_elastic_forces(const TriangulatedSurface &surface,
+                               const SurfaceReference    &reference,
+                               const SurfaceLaw          &law,
+                               std::vector<Tensor<1, 3>> &forces)
+    {
+      AssertDimension(surface.n_triangles(), reference.n_triangles());
+      forces.resize(surface.n_vertices());
+      for (unsigned int t = 0; t < surface.n_triangles(); ++t)
+        {
+          const auto [e1, e2] = edges(surface, t);
+          const auto   g      = metric(e1, e2);
+          const auto  &Gi     = reference.inverse_metric(t);
+          const double A0     = reference.area(t);
+          const auto [I1, J]  = invariants(Gi, g, A0);
+          const double det_g  = determinant(g);
+          AssertThrow(det_g > 0,
+                      ExcMessage("membrane triangle " + std::to_string(t)
+                                 + " has collapsed to zero area."));
+          // dI1/de_a = 2 (G^-1)_ab e_b, dJ/de_a = J (g^-1)_ab e_b.
+          const std::array<double, 3> gi
+            = {{g[2] / det_g, -g[1] / det_g, g[0] / det_g}};
+          const double       W_I1 = law.energy_derivative_I1(I1, J);
+          const double       W_J  = law.energy_derivative_J(I1, J);
+          const Tensor<1, 3> f1   = -A0
+                                  * (2. * W_I1 * (Gi[0] * e1 + Gi[1] * e2)
+                                     + W_J * J * (gi[0] * e1 + gi[1] * e2));
+          const Tensor<1, 3> f2 = -A0
+                                  * (2. * W_I1 * (Gi[1] * e1 + Gi[2] * e2)
+                                     + W_J * J * (gi[1] * e1 + gi[2] * e2));
+          const auto &v = surface.connectivity()[t];
+          forces[v[0]] -= f1 + f2;
+          forces[v[1]] += f1;
+          forces[v[2]] += f2;
+        }
+    }
+  } // namespace front
+} // namespace cellfront

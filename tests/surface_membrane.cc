@@ -1,0 +1,340 @@
+// The 3D membrane (issue 11): a closed triangulated surface with linear
+// (constant-strain) triangles and the neo-Hookean and Skalak surface laws.
+// Checked against exact results: the icosphere's area and volume converge
+// at second order; each law's energy derivatives, isotropic tension, area
+// dilatation and shear moduli against their formulas (Barthes-Biesel &
+// Rallison 1981; Skalak et al. 1973); the nodal forces are minus the
+// gradient of the discrete energy, sum to zero force and torque, vanish
+// under a rigid motion; and on an inflated sphere they balance the Laplace
+// pressure jump 2 tau / r, weakly, at second order in the edge length.
+#include <cellfront/front/surface_law.h>
+#include <cellfront/front/triangulated_surface.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "tests.h"
+
+using namespace dealii;
+using namespace cellfront;
+using cellfront_tests::check;
+using cellfront_tests::sci;
+
+namespace
+{
+  double
+  relative(const double a, const double b)
+  {
+    return std::abs(a - b) / std::max(std::abs(b), 1e-300);
+  }
+
+  /// A level-2 icosphere, stretched by 1.3, 0.9, 1.1 along the axes and
+  /// each vertex moved by a fixed pseudo-random amount of 3 % of R.
+  front::TriangulatedSurface
+  distorted_sphere(const Point<3> &center)
+  {
+    auto s = front::icosphere(center, 1., 2);
+    auto x = s.positions();
+    for (unsigned int i = 0; i < x.size(); ++i)
+      {
+        const Tensor<1, 3> r = x[i] - center;
+        x[i]                 = center
+               + Point<3>(1.3 * r[0] + 0.03 * std::sin(7. * i),
+                          0.9 * r[1] + 0.03 * std::cos(5. * i),
+                          1.1 * r[2] + 0.03 * std::sin(3. * i + 1.));
+      }
+    s.set_positions(x);
+    return s;
+  }
+
+  /// Largest difference between the forces and minus the central-difference
+  /// gradient of the energy, relative to the largest force.
+  double
+  gradient_mismatch(front::TriangulatedSurface       s,
+                    const front::SurfaceReference   &reference,
+                    const front::SurfaceLaw         &law,
+                    const std::vector<Tensor<1, 3>> &forces)
+  {
+    const double h       = 1e-6;
+    double       largest = 0, mismatch = 0;
+    auto         x = s.positions();
+    for (unsigned int i = 0; i < x.size(); ++i)
+      {
+        largest = std::max(largest, forces[i].norm());
+        for (unsigned int d = 0; d < 3; ++d)
+          {
+            const double x0 = x[i][d];
+            x[i][d]         = x0 + h;
+            s.set_positions(x);
+            const double e_plus
+              = front::surface_elastic_energy(s, reference, law);
+            x[i][d] = x0 - h;
+            s.set_positions(x);
+            const double e_minus
+              = front::surface_elastic_energy(s, reference, law);
+            x[i][d]  = x0;
+            mismatch = std::max(mismatch,
+                                std::abs(forces[i][d]
+                                         + (e_plus - e_minus) / (2. * h)));
+          }
+      }
+    return mismatch / largest;
+  }
+
+  void
+  check_law(const std::string       &label,
+            const front::SurfaceLaw &law,
+            const double             C)
+  {
+    const double G = law.shear_modulus;
+    // Rest state: no energy, no tension.
+    const auto rest = law.principal_tensions(1., 1.);
+    check(label + ": W(1, 1) = 0 and no tension at rest (1e-14)",
+          std::abs(law.energy_density(2., 1.)) < 1e-14 * G
+            && std::abs(rest.first) < 1e-14 * G
+            && std::abs(rest.second) < 1e-14 * G);
+    // W_I1 and W_J against central differences of W.
+    double worst = 0;
+    for (const double l1 : {0.8, 1.0, 1.3})
+      for (const double l2 : {0.7, 1.1, 1.6})
+        {
+          const double I1 = l1 * l1 + l2 * l2, J = l1 * l2, h = 1e-6;
+          const double dI1
+            = (law.energy_density(I1 + h, J) - law.energy_density(I1 - h, J))
+              / (2. * h);
+          const double dJ
+            = (law.energy_density(I1, J + h) - law.energy_density(I1, J - h))
+              / (2. * h);
+          const double a = law.energy_derivative_I1(I1, J),
+                       b = law.energy_derivative_J(I1, J);
+          worst          = std::max({worst,
+                                     std::abs(dI1 - a) / std::max(std::abs(a), G),
+                                     std::abs(dJ - b) / std::max(std::abs(b), G)});
+        }
+    check(label + ": dW/dI1, dW/dJ = central differences of W (relative 1e-8)",
+          worst < 1e-8);
+    // Isotropic tension at l = 1.2 against the closed form.
+    const double l     = 1.2;
+    const double exact = C < 0 ?
+                           G * (1. - std::pow(l, -6.)) :
+                           G * (l * l - 1.) * (1. + C * l * l * (l * l + 1.));
+    const auto   tau   = law.principal_tensions(l, l);
+    std::cout << label << ": isotropic tension at stretch 1.2 = "
+              << sci(tau.first / G, 6) << " G_s" << std::endl;
+    check(label + ": isotropic tension = closed form (1e-13)",
+          relative(tau.first, exact) < 1e-13
+            && relative(tau.second, exact) < 1e-13);
+    // Small-strain moduli: isotropic tension over area change, and the
+    // tension difference in pure shear, (tau1 - tau2) / (2 (eps1 - eps2)).
+    const double d = 1e-6;
+    const double K = law.principal_tensions(1. + d, 1. + d).first
+                     / ((1. + d) * (1. + d) - 1.);
+    const auto   sh = law.principal_tensions(1. + d, 1. / (1. + d));
+    const double Gs = (sh.first - sh.second) / (2. * (2. * std::log(1. + d)));
+    std::cout << label << ": small-strain K / G_s = " << sci(K / G, 4)
+              << ", shear modulus / G_s = " << sci(Gs / G, 4) << std::endl;
+    check(label + ": K = the law's area-dilatation modulus (1e-5)",
+          relative(K, law.area_dilatation_modulus()) < 1e-5);
+    check(label + ": small-strain shear modulus = G_s (1e-5)",
+          relative(Gs, G) < 1e-5);
+  }
+} // namespace
+
+int
+main()
+{
+  std::cout.precision(6);
+
+  // Icosphere: area and volume converge at second order in the edge.
+  {
+    const double area_exact = 4. * M_PI, volume_exact = 4. * M_PI / 3.;
+    double       last_area = 0, last_volume = 0, last_h = 0;
+    bool         orders = true;
+    for (unsigned int s = 1; s <= 5; ++s)
+      {
+        const auto   sphere = front::icosphere(Point<3>(0.5, -2., 3.), 1., s);
+        const double e_a    = relative(sphere.area(), area_exact);
+        const double e_v    = relative(sphere.volume(), volume_exact);
+        const double h      = sphere.longest_edge();
+        std::cout << "icosphere " << s << ": " << sphere.n_vertices()
+                  << " vertices, " << sphere.n_triangles()
+                  << " triangles, longest edge " << sci(h, 3) << ", area error "
+                  << sci(e_a, 3) << ", volume error " << sci(e_v, 3);
+        if (s > 1)
+          {
+            const double r_a = std::log(last_area / e_a) / std::log(last_h / h);
+            const double r_v
+              = std::log(last_volume / e_v) / std::log(last_h / h);
+            std::cout << ", orders " << sci(r_a, 2) << " " << sci(r_v, 2);
+            orders = orders && r_a > 1.9 && r_v > 1.9;
+          }
+        std::cout << std::endl;
+        last_area = e_a, last_volume = e_v, last_h = h;
+        if (s == 5)
+          check("icosphere centroid at the center (1e-12)",
+                sphere.centroid().distance(Point<3>(0.5, -2., 3.)) < 1e-12);
+      }
+    check("icosphere area and volume: order > 1.9 in the longest edge", orders);
+  }
+
+  // Volume restoration along the vertex normals, and a sphere cut flat by
+  // its contact disk (the initial shape of a cell on the wall): its volume
+  // against the sphere minus the cap, pi h^2 (3 R - h) / 3.
+  {
+    auto         s      = distorted_sphere(Point<3>(0.5, -2., 3.));
+    const double target = 4. * M_PI / 3.;
+    const double before = s.volume();
+    s.restore_volume(target);
+    std::cout << "distorted sphere: volume " << sci(before, 4)
+              << " restored to " << sci(s.volume(), 6) << std::endl;
+    check("volume restored to 1e-13", relative(s.volume(), target) < 1e-13);
+
+    const double R = 1., l0 = 1., cap = R - std::sqrt(R * R - 0.25 * l0 * l0);
+    const double exact
+      = 4. * M_PI / 3. - M_PI * cap * cap * (3. * R - cap) / 3.;
+    double last_error = 0, last_h = 0;
+    bool   orders = true, flat = true;
+    for (unsigned int k = 2; k <= 5; ++k)
+      {
+        const auto cell
+          = front::sphere_on_plane(Point<3>(0.5, 7., 3.), R, l0, 0.2, k);
+        const double error  = relative(cell.volume(), exact);
+        const double h      = cell.longest_edge();
+        double       lowest = 1e300;
+        for (const auto &y : cell.positions())
+          lowest = std::min(lowest, y[1]);
+        flat = flat && std::abs(lowest - 0.2) < 1e-14;
+        std::cout << "sphere on a plane, contact diameter R, icosphere " << k
+                  << ": volume error " << sci(error, 3);
+        if (k > 2)
+          {
+            const double order
+              = std::log(last_error / error) / std::log(last_h / h);
+            std::cout << ", order " << sci(order, 2);
+            orders = orders && order > 1.5;
+          }
+        std::cout << std::endl;
+        last_error = error, last_h = h;
+      }
+    check("sphere on a plane: lowest vertex on the plane", flat);
+    check("sphere on a plane: volume -> sphere minus cap, order > 1.5", orders);
+  }
+
+  // The laws.
+  check_law("neo-Hookean",
+            *front::create_surface_law("neo-Hookean", 2., 0.),
+            -1.);
+  check_law("Skalak C = 1", *front::create_surface_law("Skalak", 2., 1.), 1.);
+  check_law("Skalak C = 10",
+            *front::create_surface_law("Skalak", 2., 10.),
+            10.);
+
+  // Nodal forces on a distorted sphere.
+  for (const auto &[name, C] :
+       std::vector<std::pair<std::string, double>>{{"neo-Hookean", 0.},
+                                                   {"Skalak", 1.}})
+    {
+      const auto     law = front::create_surface_law(name, 1.5, C);
+      const Point<3> center(0.5, -2., 3.);
+      const front::SurfaceReference reference(front::icosphere(center, 1., 2));
+      const auto                    surface = distorted_sphere(center);
+      std::vector<Tensor<1, 3>>     forces;
+      front::add_surface_elastic_forces(surface, reference, *law, forces);
+      check(name + ": nodal forces = -grad energy (1e-6)",
+            gradient_mismatch(surface, reference, *law, forces) < 1e-6);
+      Tensor<1, 3> total, torque;
+      double       largest = 0;
+      for (unsigned int i = 0; i < forces.size(); ++i)
+        {
+          total += forces[i];
+          torque
+            += cross_product_3d(surface.positions()[i] - center, forces[i]);
+          largest = std::max(largest, forces[i].norm());
+        }
+      check(name + ": sum of forces and of torques = 0 (1e-12)",
+            total.norm() < 1e-12 * largest * forces.size()
+              && torque.norm() < 1e-12 * largest * forces.size());
+
+      // A rigid motion of the reference: no force.
+      auto         moved = front::icosphere(center, 1., 2);
+      auto         x     = moved.positions();
+      const double a = 0.7, b = -1.1;
+      for (auto &y : x)
+        {
+          const Tensor<1, 3> r = y - center;
+          // Rotation about z by a, then about x by b, then a shift.
+          const Tensor<1, 3> r1({std::cos(a) * r[0] - std::sin(a) * r[1],
+                                 std::sin(a) * r[0] + std::cos(a) * r[1],
+                                 r[2]});
+          const Tensor<1, 3> r2({r1[0],
+                                 std::cos(b) * r1[1] - std::sin(b) * r1[2],
+                                 std::sin(b) * r1[1] + std::cos(b) * r1[2]});
+          y = center + r2 + Tensor<1, 3>({0.3, 4., -1.});
+        }
+      moved.set_positions(x);
+      std::vector<Tensor<1, 3>> rigid;
+      front::add_surface_elastic_forces(moved, reference, *law, rigid);
+      double worst = 0;
+      for (const auto &f : rigid)
+        worst = std::max(worst, f.norm());
+      check(name + ": no force after a rigid motion (1e-12 G_s R)",
+            worst < 1e-12 * law->shear_modulus);
+    }
+
+  // An inflated sphere: the forces balance the Laplace jump 2 tau / r.
+  for (const auto &[name, C] :
+       std::vector<std::pair<std::string, double>>{{"neo-Hookean", 0.},
+                                                   {"Skalak", 1.}})
+    {
+      const auto   law = front::create_surface_law(name, 1., C);
+      const double l = 1.1, jump = 2. * law->principal_tensions(l, l).first / l;
+      double       last_error = 0, last_h = 0;
+      bool         converges = true;
+      for (unsigned int s = 2; s <= 5; ++s)
+        {
+          const Point<3> center(0.5, -2., 3.);
+          auto           surface = front::icosphere(center, 1., s);
+          const front::SurfaceReference reference(surface);
+          auto                          x = surface.positions();
+          for (auto &y : x)
+            y = center + l * (y - center);
+          surface.set_positions(x);
+          std::vector<Tensor<1, 3>> forces;
+          front::add_surface_elastic_forces(surface, reference, *law, forces);
+          // Weakly: sum_i f_i . V(x_i) against -jump int V . n dA for the
+          // smooth field V = n (1 + n_x^2) + (n_z^2, 0, 0) on the sphere of
+          // radius r = l: -jump 4 pi r^2 (1 + 1/3) (the second term is odd
+          // in n_x). Pointwise, f_i . n over a third of the vertex's
+          // triangles does not converge on the icosphere's irregular
+          // vertices (the cotangent-formula property, Meyer et al. 2003);
+          // the regularized delta sees only such weak averages.
+          double sum = 0;
+          for (unsigned int i = 0; i < x.size(); ++i)
+            {
+              const Tensor<1, 3> n = (x[i] - center) / (x[i] - center).norm();
+              Tensor<1, 3>       V = (1. + n[0] * n[0]) * n;
+              V[0] += n[2] * n[2];
+              sum += forces[i] * V;
+            }
+          const double exact = -jump * 4. * M_PI * l * l * (4. / 3.);
+          const double error = relative(sum, exact);
+          const double h     = surface.longest_edge();
+          std::cout
+            << name << ", inflated by 1.1, icosphere " << s
+            << ": weak relative error of the nodal forces against the Laplace jump "
+            << sci(error, 3);
+          if (s > 2)
+            {
+              const double order
+                = std::log(last_error / error) / std::log(last_h / h);
+              std::cout << ", order " << sci(order, 2);
+              converges = converges && order > 1.8;
+            }
+          std::cout << std::endl;
+          last_error = error, last_h = h;
+        }
+      check(name + ": nodal forces -> Laplace jump 2 tau / r, order > 1.8",
+            converges);
+    }
+}
