@@ -221,6 +221,53 @@ main()
     check("sphere on a plane: volume -> sphere minus cap, order > 1.5", orders);
   }
 
+  // The equivalent ellipsoid of an ellipsoid (semi-axes 1.4, 0.8, 1.1,
+  // turned by 0.6 about z). The icosphere's second moments are isotropic
+  // (icosahedral symmetry), so D12 = 0.6 / 2.2 and theta = 0.6 hold to
+  // round-off at every level; the semi-axes converge at second order.
+  {
+    const double a = 1.4, b = 0.8, c = 1.1, angle = 0.6;
+    double       last_error = 0, last_h = 0;
+    bool         orders = true, exact = true;
+    for (unsigned int k = 2; k <= 5; ++k)
+      {
+        const Point<3> o(0.5, -2., 3.);
+        auto           s = front::icosphere(o, 1., k);
+        auto           x = s.positions();
+        for (auto &y : x)
+          {
+            const Tensor<1, 3> r = y - o;
+            const double       p = a * r[0], q = b * r[1];
+            y = o
+                + Point<3>(std::cos(angle) * p - std::sin(angle) * q,
+                           std::sin(angle) * p + std::cos(angle) * q,
+                           c * r[2]);
+          }
+        s.set_positions(x);
+        const auto e = front::equivalent_ellipsoid(s);
+        exact        = exact && relative(e.D12, (a - b) / (a + b)) < 1e-12
+                && relative(e.theta, angle) < 1e-12;
+        const double error = std::max({relative(e.semi_axes[0], a),
+                                       relative(e.semi_axes[1], c),
+                                       relative(e.semi_axes[2], b)});
+        const double h     = s.longest_edge();
+        std::cout << "ellipsoid 1.4 x 0.8 x 1.1 at 0.6 rad, icosphere " << k
+                  << ": largest relative error of the semi-axes "
+                  << sci(error, 3);
+        if (k > 2)
+          {
+            const double order
+              = std::log(last_error / error) / std::log(last_h / h);
+            std::cout << ", order " << sci(order, 2);
+            orders = orders && order > 1.8;
+          }
+        std::cout << std::endl;
+        last_error = error, last_h = h;
+      }
+    check("equivalent ellipsoid: D12 and theta exact (1e-12)", exact);
+    check("equivalent ellipsoid: semi-axes at order > 1.8", orders);
+  }
+
   // The laws.
   check_law("neo-Hookean",
             *front::create_surface_law("neo-Hookean", 2., 0.),

@@ -2,6 +2,7 @@
 #include <cellfront/front/triangulated_surface.h>
 
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/symmetric_tensor.h>
 
 #include <cmath>
 #include <map>
@@ -148,6 +149,43 @@ namespace cellfront
             vertices[i] = x0[i] + delta * n[i];
         }
       return delta;
+    }
+
+
+
+    EquivalentEllipsoid
+    equivalent_ellipsoid(const TriangulatedSurface &surface)
+    {
+      // Over the tetrahedra (c, x0, x1, x2), c the centroid:
+      // int y y^T dV = V_t / 20 (sum_k y_k y_k^T + (sum_k y_k)(sum_k y_k)^T)
+      // with y_k the vertices relative to c (the apex contributes zero).
+      const Point<3> c = surface.centroid();
+      const auto    &x = surface.positions();
+      Tensor<2, 3>   M;
+      double         V = 0;
+      for (const auto &t : surface.connectivity())
+        {
+          const Tensor<1, 3> a = x[t[0]] - c, b = x[t[1]] - c, d = x[t[2]] - c;
+          const double       v = a * cross_product_3d(b, d) / 6.;
+          const Tensor<1, 3> s = a + b + d;
+          V += v;
+          M += v / 20.
+               * (outer_product(a, a) + outer_product(b, b)
+                  + outer_product(d, d) + outer_product(s, s));
+        }
+      EquivalentEllipsoid e;
+      const auto          eig = eigenvectors(SymmetricTensor<2, 3>(M));
+      for (unsigned int k = 0; k < 3; ++k)
+        e.semi_axes[k] = std::sqrt(5. * std::max(eig[k].first, 0.) / V);
+      // The in-plane block: eigenvalues of [[m00, m01], [m01, m11]].
+      const double mean = 0.5 * (M[0][0] + M[1][1]);
+      const double half = 0.5 * (M[0][0] - M[1][1]);
+      const double r    = std::sqrt(half * half + M[0][1] * M[0][1]);
+      const double L    = std::sqrt(5. * (mean + r) / V),
+                   B    = std::sqrt(5. * std::max(mean - r, 0.) / V);
+      e.D12             = (L - B) / (L + B);
+      e.theta           = 0.5 * std::atan2(2. * M[0][1], M[0][0] - M[1][1]);
+      return e;
     }
 
 

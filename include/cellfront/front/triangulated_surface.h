@@ -113,6 +113,27 @@ namespace cellfront
                     const unsigned int      subdivisions);
 
     /**
+     * Shape measures of a capsule in shear, from the enclosed volume's
+     * second moments about its centroid, M = int (x - c)(x - c)^T dV (exact
+     * for the polyhedron): a solid ellipsoid with semi-axes a_k has
+     * eigenvalues V a_k^2 / 5, so `semi_axes` are those of the ellipsoid
+     * with the same volume moments, largest first. In the x-y plane (flow
+     * and gradient of a shear along x), from the 2x2 block of M: the
+     * in-plane semi-axes L >= B, the Taylor deformation D12 = (L - B) /
+     * (L + B) and the inclination theta of the long axis to x, in (-pi/2,
+     * pi/2] (Ramanujan & Pozrikidis 1998; Lac et al. 2004).
+     */
+    struct EquivalentEllipsoid
+    {
+      std::array<double, 3> semi_axes;
+      double                D12;
+      double                theta;
+    };
+
+    EquivalentEllipsoid
+    equivalent_ellipsoid(const TriangulatedSurface &surface);
+
+    /**
      * The reference state of a membrane: per triangle, its reference area
      * A0 and the inverse of its reference metric (G_ab = E_a . E_b, E_1 and
      * E_2 its edges from vertex 0), which is all the strain needs.
