@@ -268,6 +268,47 @@ main()
     check("equivalent ellipsoid: semi-axes at order > 1.8", orders);
   }
 
+  // Microvillus sites: 118 points on the cell resting on its contact disk
+  // (the 2D default's density), each on the surface, spread evenly: the
+  // nearest-neighbour distances lie within a factor 0.75-1.25 of their
+  // mean, and the mean is 0.8-1 of the spacing of a hexagonal lattice of
+  // the same density, sqrt(2 A / (sqrt 3 N)), the largest any spread can
+  // reach (random points: 0.5 sqrt(A / N), 0.47 of it).
+  {
+    const auto cell
+      = front::sphere_on_plane(Point<3>(19.5, 0., 19.5), 6.5, 6.5, 0.6, 3);
+    const auto            sites = front::evenly_spread_points(cell, 118);
+    std::vector<Point<3>> y;
+    for (const auto &p : sites)
+      y.push_back(front::position(cell, p));
+    double mean = 0, lowest = 1e300, highest = 0;
+    for (unsigned int i = 0; i < y.size(); ++i)
+      {
+        double nearest = 1e300;
+        for (unsigned int j = 0; j < y.size(); ++j)
+          if (j != i)
+            nearest = std::min(nearest, y[i].distance(y[j]));
+        mean += nearest / y.size();
+        lowest  = std::min(lowest, nearest);
+        highest = std::max(highest, nearest);
+      }
+    const double lattice
+      = std::sqrt(2. * cell.area() / (std::sqrt(3.) * y.size()));
+    std::cout << "118 microvillus sites: nearest-neighbour distance mean "
+              << sci(mean, 3) << " um (hexagonal lattice " << sci(lattice, 3)
+              << "), min/mean " << sci(lowest / mean, 2) << ", max/mean "
+              << sci(highest / mean, 2) << std::endl;
+    bool on_triangles = sites.size() == 118;
+    for (const auto &p : sites)
+      for (const double w : p.weights)
+        on_triangles = on_triangles && w > -1e-12 && w < 1. + 1e-12;
+    check("microvillus sites: 118, each inside a triangle", on_triangles);
+    check("microvillus sites: spread evenly (0.75-1.25 of the mean "
+          "spacing, the mean 0.8-1 of the lattice's)",
+          lowest / mean > 0.75 && highest / mean < 1.25 && mean / lattice > 0.8
+            && mean / lattice <= 1.);
+  }
+
   // The laws.
   check_law("neo-Hookean",
             *front::create_surface_law("neo-Hookean", 2., 0.),

@@ -190,6 +190,75 @@ namespace cellfront
 
 
 
+    Point<3>
+    position(const TriangulatedSurface &surface, const SurfacePoint &p)
+    {
+      const auto &t = surface.connectivity()[p.triangle];
+      const auto &x = surface.positions();
+      Point<3>    y;
+      for (unsigned int k = 0; k < 3; ++k)
+        y += p.weights[k] * Tensor<1, 3>(x[t[k]]);
+      return y;
+    }
+
+
+
+    std::vector<SurfacePoint>
+    evenly_spread_points(const TriangulatedSurface &surface,
+                         const unsigned int         count)
+    {
+      const Point<3>            c = surface.centroid();
+      const auto               &x = surface.positions();
+      std::vector<SurfacePoint> points;
+      points.reserve(count);
+      const double golden = M_PI * (3. - std::sqrt(5.));
+      for (unsigned int i = 0; i < count; ++i)
+        {
+          // Equal-area bands in z, golden-angle steps in azimuth.
+          const double       z   = 1. - (2. * i + 1.) / count;
+          const double       rho = std::sqrt(std::max(0., 1. - z * z));
+          const Tensor<1, 3> d(
+            {rho * std::cos(golden * i), rho * std::sin(golden * i), z});
+          // The triangle the ray c + s d (s > 0) crosses: Moller-Trumbore,
+          // the nearest hit with barycentric weights in [0, 1] (to
+          // round-off at shared edges).
+          bool         found = false;
+          double       best  = 0;
+          SurfacePoint hit{};
+          for (unsigned int t = 0; t < surface.n_triangles(); ++t)
+            {
+              const auto        &v  = surface.connectivity()[t];
+              const Tensor<1, 3> e1 = x[v[1]] - x[v[0]], e2 = x[v[2]] - x[v[0]];
+              const Tensor<1, 3> p   = cross_product_3d(d, e2);
+              const double       det = e1 * p;
+              if (std::abs(det) < 1e-300)
+                continue;
+              const Tensor<1, 3> o   = c - x[v[0]];
+              const double       u   = (o * p) / det;
+              const Tensor<1, 3> q   = cross_product_3d(o, e1);
+              const double       w   = (d * q) / det;
+              const double       s   = (e2 * q) / det;
+              const double       tol = 1e-12;
+              if (s <= 0 || u < -tol || w < -tol || u + w > 1. + tol)
+                continue;
+              if (!found || s < best)
+                {
+                  found = true, best = s;
+                  hit.triangle = t;
+                  hit.weights  = {{1. - u - w, u, w}};
+                }
+            }
+          AssertThrow(found,
+                      ExcMessage("evenly_spread_points: a ray from the "
+                                 "centroid misses the surface (is it closed "
+                                 "and star-shaped about its centroid?)."));
+          points.push_back(hit);
+        }
+      return points;
+    }
+
+
+
     TriangulatedSurface
     sphere_on_plane(const Point<3>    &center,
                     const double       radius,

@@ -133,6 +133,31 @@ namespace cellfront
     EquivalentEllipsoid
     equivalent_ellipsoid(const TriangulatedSurface &surface);
 
+    /// A point of a surface: a triangle and the barycentric weights of its
+    /// three vertices (non-negative, summing to one).
+    struct SurfacePoint
+    {
+      unsigned int          triangle;
+      std::array<double, 3> weights;
+    };
+
+    /// The position of a SurfacePoint on `surface`.
+    dealii::Point<3>
+    position(const TriangulatedSurface &surface, const SurfacePoint &p);
+
+    /**
+     * `count` points spread evenly over a surface that is star-shaped about
+     * its centroid (a cell): the directions of the spherical Fibonacci
+     * lattice (golden-angle spiral, equal solid angle per point) from the
+     * centroid, each carried to the triangle that its ray crosses. The 3D
+     * microvilli sit there. Their density matching the 2D default (100
+     * microvilli on the perimeter 2 pi R at depth spacing 11 um, 0.223 per
+     * um^2) is 118 microvilli on a sphere of R = 6.5 um.
+     */
+    std::vector<SurfacePoint>
+    evenly_spread_points(const TriangulatedSurface &surface,
+                         const unsigned int         count);
+
     /**
      * The reference state of a membrane: per triangle, its reference area
      * A0 and the inverse of its reference metric (G_ab = E_a . E_b, E_1 and
