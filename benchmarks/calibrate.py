@@ -10,13 +10,16 @@ coarse grid over the parameters, then SciPy's Nelder-Mead (bounded, on
 coordinates scaled to [0, 1], N_mv rounded) started at the best grid point,
 then a one-at-a-time sensitivity around the best set.
 
-    benchmarks/calibrate.sh [-o OUT] [-j JOBS] [--level L] [--grid SPEC ...]
+    benchmarks/calibrate.sh [-o OUT] [-j JOBS] [--ranks N] [--level L] [--grid SPEC ...]
                             [--max-evals N] [--optimize NAMES]
                             [--targets NAMES] [--sensitivity NAMES]
                             [--dry-run] [--exe CELLFRONT]
 
   -o OUT          results folder (default results/calibration)
-  -j JOBS         runs at once, one core each, under nice -n 19 (default 2)
+  -j JOBS         runs at once, under nice -n 19 (default 2)
+  --ranks N       MPI ranks per run (mpirun -np N; default 1): JOBS x N
+                  cores in all. A run's t_c does not depend on N (to the
+                  solver tolerance), so the cache is shared across N.
   --level L       finest mesh level of the front band (default 4, the scenes'
                   own); the markers scale with it, 192 * 2^(L - 4)
   --grid SPEC     replace a parameter's grid values, e.g. --grid N_mv=40,80
@@ -404,8 +407,8 @@ class Runner:
     """Runs (set, scene) pairs in a pool of JOBS processes, caches every
     finished run in OUT/runs.csv and prints a progress line per run."""
 
-    def __init__(self, out, exe, jobs, level):
-        self.out, self.exe, self.jobs, self.level = out, exe, jobs, level
+    def __init__(self, out, exe, jobs, level, ranks=1):
+        self.out, self.exe, self.jobs, self.level, self.ranks = out, exe, jobs, level, ranks
         self.cache_file = out / "runs.csv"
         self.cache = {}
         self.lock = threading.Lock()
@@ -456,7 +459,12 @@ class Runner:
         env = dict(os.environ, OMP_NUM_THREADS="1", DEAL_II_NUM_THREADS="1")
         flags = os.O_WRONLY | os.O_CREAT | os.O_TRUNC
         start = time.time()
-        pid = os.posix_spawnp("nice", ["nice", "-n", "19", str(self.exe), str(prm)], env,
+        command = [str(self.exe), str(prm)]
+        if self.ranks > 1:
+            # Open MPI refuses root without these; harmless otherwise.
+            env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+            command = ["mpirun", "-np", str(self.ranks), "--oversubscribe"] + command
+        pid = os.posix_spawnp("nice", ["nice", "-n", "19"] + command, env,
                               file_actions=[(os.POSIX_SPAWN_OPEN, 1, str(log), flags, 0o644),
                                             (os.POSIX_SPAWN_DUP2, 1, 2)])
         _, status, usage = os.wait4(pid, 0)
@@ -667,6 +675,7 @@ def parse_arguments():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("-o", "--out", default=str(ROOT / "results" / "calibration"))
     parser.add_argument("-j", "--jobs", type=int, default=2)
+    parser.add_argument("--ranks", type=int, default=1)
     parser.add_argument("--level", type=int, default=4)
     parser.add_argument("--grid", action="append", default=[], metavar="NAME=V1,V2")
     parser.add_argument("--max-evals", type=int, default=40)
@@ -709,7 +718,7 @@ def main():
     grid = [normalized(v) for v in grid_sets(args.grid)]
     defaults = normalized(DEFAULTS)
     sets = grid + ([defaults] if set_key(defaults) not in {set_key(v) for v in grid} else [])
-    runner = Runner(out, Path(args.exe).resolve(), args.jobs, args.level)
+    runner = Runner(out, Path(args.exe).resolve(), args.jobs, args.level, args.ranks)
     calibration = Calibration(runner, targets)
     if args.with_cached:
         known = {set_key(v) for v in sets}

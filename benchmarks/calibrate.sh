@@ -5,7 +5,7 @@
 # Nelder-Mead from its best point, then a one-at-a-time sensitivity.
 # Resumable: every finished run is cached in OUT/runs.csv.
 #
-#   benchmarks/calibrate.sh [-o OUT] [-j JOBS] [--level L] [--grid NAME=V1,V2 ...]
+#   benchmarks/calibrate.sh [-o OUT] [-j JOBS] [--ranks N] [--level L] [--grid NAME=V1,V2 ...]
 #                           [--max-evals N] [--optimize NAMES] [--targets NAMES]
 #                           [--sensitivity NAMES] [--dry-run] [--exe CELLFRONT]
 #
