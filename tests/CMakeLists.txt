@@ -73,6 +73,11 @@ cellfront_script_test(detachment.shear_threshold detachment_shear.sh
 # paper's 6.0 ms, at its own resolution (about 70 CPU s).
 cellfront_script_test(detachment.calibrated_default calibrated_default.sh
   cellfront "calibrated default checks: OK")
+# The calibration re-derived by its one command from the runs kept in
+# doc/data (no run: every set the optimizer asks for is cached): the same
+# best set, objective and documented penalties (about 2 s).
+cellfront_script_test(detachment.calibration_reproduces calibration_reproduces.sh
+  cellfront "calibration reproduction checks: OK")
 
 # Checkpoint and restart: killed with SIGKILL at a random step after a
 # checkpoint and resumed, a run ends as the uninterrupted one (t_c, final
