@@ -64,15 +64,20 @@ compare() { # label reference-output output tolerance
   b=$(report "$3")
   if [ -z "$a" ]; then echo "FAILED ($1): no report in $2"; fail=1; return; fi
   # Word by word: numbers within the tolerance, everything else identical.
+  # The energy balance's "relative mismatch" (E + W) / |E| is a difference
+  # of two nearly equal numbers: a relative change tol of E and W moves it
+  # by about tol in absolute terms, so it is compared absolutely.
   if ! paste -d'\n' <(tr ' ,' '\n\n' <<< "$a") <(tr ' ,' '\n\n' <<< "$b") \
     | awk -v tol="$4" -v label="$1" '
       NR % 2 == 1 { x = $0; next }
       {
         y = $0
+        after_mismatch = (previous == "mismatch"); previous = x
         if (x == y) next
         if (x ~ /^-?[0-9.]+([eE][-+]?[0-9]+)?$/ && y ~ /^-?[0-9.]+([eE][-+]?[0-9]+)?$/) {
           d = x - y; if (d < 0) d = -d
           s = x < 0 ? -x : x
+          if (after_mismatch) s = 1
           if (d <= tol * s) { if (s > 0 && d / s > worst) worst = d / s; next }
         }
         print "FAILED (" label "): \"" x "\" and \"" y "\" differ"; bad = 1
