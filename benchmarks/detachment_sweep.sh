@@ -35,6 +35,10 @@ document=no
 # prm/detachment.prm; set these when the base is another scene).
 default_N=${DEFAULT_N:-100}
 default_d=${DEFAULT_D:-11}
+# Steps between field and membrane-profile outputs: with `time step = auto`
+# they fall at step counts, not times; Fig. 7d needs a profile near 1 ms, so
+# its cases are run with OUTPUT_INTERVAL=10 (doc/detachment.md).
+output_interval=${OUTPUT_INTERVAL:-250}
 while getopts "b:o:j:e:c:d" opt; do
   case $opt in
     b) base=$(realpath "$OPTARG") ;;
@@ -109,7 +113,7 @@ run_case() { # LABEL key=value ...
     echo "  set end time              = $T"
     echo "  set stop after detachment = 0.25e-3"
     echo "  set progress interval     = 500"
-    echo "  set output interval       = 250"
+    echo "  set output interval       = $output_interval"
     echo "  set output directory      = $dir"
     echo "end"
   } > "$dir/case.prm"
@@ -120,7 +124,7 @@ run_case() { # LABEL key=value ...
   echo "$label: $status ($((SECONDS - t0)) s)"
 }
 export -f run_case
-export out base end exe
+export out base end exe output_interval
 
 cases | { grep -E -- "$filter" || true; } | xargs -r -P "$jobs" -L 1 bash -c 'run_case "$@"' _
 

@@ -235,7 +235,7 @@ def figure_7a(rows):
     save(fig, "fig7a_shear_stress.png")
 
 
-# Fig. 7d: the fluid's tangential stress along the membrane at t = 1 ms for
+# Fig. 7d: the fluid's tangential stress along the membrane near t = 1 ms for
 # each wall shear stress (full inflow from t = 0).
 def figure_7d(rows):
     fig, a = plt.subplots(figsize=(6, 3.6))
@@ -243,17 +243,22 @@ def figure_7d(rows):
         case = "tau%s" % tau
         if case not in rows:
             continue
-        for index in range(0, 100):
-            name = os.path.join(sweep, case, "membrane-%05d.csv" % index)
-            if not os.path.exists(name):
-                break
+        # The output nearest to 1 ms (outputs fall at step counts), its
+        # time in the legend.
+        nearest = None
+        index = 0
+        while os.path.exists(os.path.join(sweep, case, "membrane-%05d.csv" % index)):
             label, p = profiles(case, index)
-            if abs(float(label.split("=")[1].split()[0]) - 1.0) < 1e-6:
-                a.plot(p["s"], p["fluid_tangential_stress"], label="%s Pa" % tau)
-                break
+            t = float(label.split("=")[1].split()[0])
+            if nearest is None or abs(t - 1.0) < abs(nearest[0] - 1.0):
+                nearest = (t, p)
+            index += 1
+        if nearest is not None:
+            t, p = nearest
+            a.plot(p["s"], p["fluid_tangential_stress"], label="%s Pa (t = %.2f ms)" % (tau, t))
     a.set_xlabel("arc length s [um] (counter-clockwise from marker 0)")
     a.set_ylabel("fluid tangential stress [Pa]")
-    a.set_title("along the membrane at t = 1 ms")
+    a.set_title("along the membrane near t = 1 ms")
     a.legend(fontsize=8)
     save(fig, "fig7d_membrane_shear_stress.png")
 
