@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "tests.h"
 
@@ -28,6 +29,43 @@ namespace
   {
     return std::abs(a - b) / std::max(std::abs(b), 1e-300);
   }
+
+  /// Observed convergence orders of an error against the mesh size h,
+  /// pair by pair, and whether every one exceeds `least`.
+  class ObservedOrders
+  {
+  public:
+    explicit ObservedOrders(const double least)
+      : least(least)
+    {}
+
+    /// The order between the previous (error, h) and this one; NaN first.
+    double
+    add(const double error, const double h)
+    {
+      const double order
+        = last_h > 0 ? std::log(last_error / error) / std::log(last_h / h) :
+                       std::nan("");
+      if (last_h > 0)
+        all_above = all_above && order > least;
+      last_error = error, last_h = h;
+      return order;
+    }
+
+    /// ", order X" from the second pair on, "" for the first.
+    std::string
+    text(const double error, const double h)
+    {
+      const double order = add(error, h);
+      return std::isnan(order) ? "" : ", order " + sci(order, 2);
+    }
+
+    bool all_above = true;
+
+  private:
+    const double least;
+    double       last_error = 0, last_h = 0;
+  };
 
   /// A level-2 icosphere, stretched by 1.3, 0.9, 1.1 along the axes and
   /// each vertex moved by a fixed pseudo-random amount of 3 % of R.
@@ -148,9 +186,8 @@ main()
 
   // Icosphere: area and volume converge at second order in the edge.
   {
-    const double area_exact = 4. * M_PI, volume_exact = 4. * M_PI / 3.;
-    double       last_area = 0, last_volume = 0, last_h = 0;
-    bool         orders = true;
+    const double   area_exact = 4. * M_PI, volume_exact = 4. * M_PI / 3.;
+    ObservedOrders area_orders(1.9), volume_orders(1.9);
     for (unsigned int s = 1; s <= 5; ++s)
       {
         const auto   sphere = front::icosphere(Point<3>(0.5, -2., 3.), 1., s);
@@ -161,21 +198,17 @@ main()
                   << " vertices, " << sphere.n_triangles()
                   << " triangles, longest edge " << sci(h, 3) << ", area error "
                   << sci(e_a, 3) << ", volume error " << sci(e_v, 3);
+        const double r_a = area_orders.add(e_a, h);
+        const double r_v = volume_orders.add(e_v, h);
         if (s > 1)
-          {
-            const double r_a = std::log(last_area / e_a) / std::log(last_h / h);
-            const double r_v
-              = std::log(last_volume / e_v) / std::log(last_h / h);
-            std::cout << ", orders " << sci(r_a, 2) << " " << sci(r_v, 2);
-            orders = orders && r_a > 1.9 && r_v > 1.9;
-          }
+          std::cout << ", orders " << sci(r_a, 2) << " " << sci(r_v, 2);
         std::cout << std::endl;
-        last_area = e_a, last_volume = e_v, last_h = h;
         if (s == 5)
           check("icosphere centroid at the center (1e-12)",
                 sphere.centroid().distance(Point<3>(0.5, -2., 3.)) < 1e-12);
       }
-    check("icosphere area and volume: order > 1.9 in the longest edge", orders);
+    check("icosphere area and volume: order > 1.9 in the longest edge",
+          area_orders.all_above && volume_orders.all_above);
   }
 
   // Volume restoration along the vertex normals, and a sphere cut flat by
@@ -193,8 +226,8 @@ main()
     const double R = 1., l0 = 1., cap = R - std::sqrt(R * R - 0.25 * l0 * l0);
     const double exact
       = 4. * M_PI / 3. - M_PI * cap * cap * (3. * R - cap) / 3.;
-    double last_error = 0, last_h = 0;
-    bool   orders = true, flat = true;
+    ObservedOrders orders(1.5);
+    bool           flat = true;
     for (unsigned int k = 2; k <= 5; ++k)
       {
         const auto cell
@@ -206,19 +239,12 @@ main()
           lowest = std::min(lowest, y[1]);
         flat = flat && std::abs(lowest - 0.2) < 1e-14;
         std::cout << "sphere on a plane, contact diameter R, icosphere " << k
-                  << ": volume error " << sci(error, 3);
-        if (k > 2)
-          {
-            const double order
-              = std::log(last_error / error) / std::log(last_h / h);
-            std::cout << ", order " << sci(order, 2);
-            orders = orders && order > 1.5;
-          }
-        std::cout << std::endl;
-        last_error = error, last_h = h;
+                  << ": volume error " << sci(error, 3) << orders.text(error, h)
+                  << std::endl;
       }
     check("sphere on a plane: lowest vertex on the plane", flat);
-    check("sphere on a plane: volume -> sphere minus cap, order > 1.5", orders);
+    check("sphere on a plane: volume -> sphere minus cap, order > 1.5",
+          orders.all_above);
   }
 
   // The equivalent ellipsoid of an ellipsoid (semi-axes 1.4, 0.8, 1.1,
@@ -226,9 +252,9 @@ main()
   // (icosahedral symmetry), so D12 = 0.6 / 2.2 and theta = 0.6 hold to
   // round-off at every level; the semi-axes converge at second order.
   {
-    const double a = 1.4, b = 0.8, c = 1.1, angle = 0.6;
-    double       last_error = 0, last_h = 0;
-    bool         orders = true, exact = true;
+    const double   a = 1.4, b = 0.8, c = 1.1, angle = 0.6;
+    ObservedOrders orders(1.8);
+    bool           exact = true;
     for (unsigned int k = 2; k <= 5; ++k)
       {
         const Point<3> o(0.5, -2., 3.);
@@ -253,19 +279,10 @@ main()
         const double h     = s.longest_edge();
         std::cout << "ellipsoid 1.4 x 0.8 x 1.1 at 0.6 rad, icosphere " << k
                   << ": largest relative error of the semi-axes "
-                  << sci(error, 3);
-        if (k > 2)
-          {
-            const double order
-              = std::log(last_error / error) / std::log(last_h / h);
-            std::cout << ", order " << sci(order, 2);
-            orders = orders && order > 1.8;
-          }
-        std::cout << std::endl;
-        last_error = error, last_h = h;
+                  << sci(error, 3) << orders.text(error, h) << std::endl;
       }
     check("equivalent ellipsoid: D12 and theta exact (1e-12)", exact);
-    check("equivalent ellipsoid: semi-axes at order > 1.8", orders);
+    check("equivalent ellipsoid: semi-axes at order > 1.8", orders.all_above);
   }
 
   // Microvillus sites: 118 points on the cell resting on its contact disk
@@ -377,8 +394,7 @@ main()
     {
       const auto   law = front::create_surface_law(name, 1., C);
       const double l = 1.1, jump = 2. * law->principal_tensions(l, l).first / l;
-      double       last_error = 0, last_h = 0;
-      bool         converges = true;
+      ObservedOrders orders(1.8);
       for (unsigned int s = 2; s <= 5; ++s)
         {
           const Point<3> center(0.5, -2., 3.);
@@ -411,18 +427,9 @@ main()
           std::cout
             << name << ", inflated by 1.1, icosphere " << s
             << ": weak relative error of the nodal forces against the Laplace jump "
-            << sci(error, 3);
-          if (s > 2)
-            {
-              const double order
-                = std::log(last_error / error) / std::log(last_h / h);
-              std::cout << ", order " << sci(order, 2);
-              converges = converges && order > 1.8;
-            }
-          std::cout << std::endl;
-          last_error = error, last_h = h;
+            << sci(error, 3) << orders.text(error, h) << std::endl;
         }
       check(name + ": nodal forces -> Laplace jump 2 tau / r, order > 1.8",
-            converges);
+            orders.all_above);
     }
 }

@@ -14,6 +14,47 @@ namespace cellfront
   {
     using namespace dealii;
 
+    namespace
+    {
+      /// Volume moments of the enclosed polyhedron about its first vertex
+      /// (no cancellation for a cell far from x = 0), exact, summed over
+      /// the tetrahedra (o, x0, x1, x2): V, int (x - o) dV and
+      /// int (x - o)(x - o)^T dV = sum V_t / 20 (sum_k y_k y_k^T + s s^T),
+      /// y_k = x_k - o, s = sum_k y_k (the apex contributes zero).
+      struct VolumeMoments
+      {
+        Point<3>     origin;
+        double       volume = 0;
+        Tensor<1, 3> first;
+        Tensor<2, 3> second;
+      };
+
+      VolumeMoments
+      volume_moments(const TriangulatedSurface &surface, const bool with_second)
+      {
+        const auto   &x = surface.positions();
+        VolumeMoments m;
+        if (!x.empty())
+          m.origin = x[0];
+        for (const auto &t : surface.connectivity())
+          {
+            const Tensor<1, 3> a = x[t[0]] - m.origin, b = x[t[1]] - m.origin,
+                               d = x[t[2]] - m.origin;
+            const double       v = a * cross_product_3d(b, d) / 6.;
+            const Tensor<1, 3> s = a + b + d;
+            m.volume += v;
+            m.first += v / 4. * s;
+            if (with_second)
+              m.second += v / 20.
+                          * (outer_product(a, a) + outer_product(b, b)
+                             + outer_product(d, d) + outer_product(s, s));
+          }
+        return m;
+      }
+    } // namespace
+
+
+
     TriangulatedSurface::TriangulatedSurface(std::vector<Point<3>> vertices,
                                              std::vector<Triangle> triangles)
       : vertices(std::move(vertices))
@@ -64,14 +105,7 @@ namespace cellfront
     double
     TriangulatedSurface::volume() const
     {
-      // About the first vertex, not the origin: no cancellation for a cell
-      // far from x = 0.
-      const Point<3> o = vertices.empty() ? Point<3>() : vertices[0];
-      double         v = 0;
-      for (const auto &t : triangles)
-        v += (vertices[t[0]] - o)
-             * cross_product_3d(vertices[t[1]] - o, vertices[t[2]] - o);
-      return v / 6.;
+      return volume_moments(*this, false).volume;
     }
 
 
@@ -79,18 +113,8 @@ namespace cellfront
     Point<3>
     TriangulatedSurface::centroid() const
     {
-      const Point<3> o = vertices.empty() ? Point<3>() : vertices[0];
-      Tensor<1, 3>   moment;
-      double         v = 0;
-      for (const auto &t : triangles)
-        {
-          const Tensor<1, 3> a = vertices[t[0]] - o, b = vertices[t[1]] - o,
-                             c = vertices[t[2]] - o;
-          const double tet     = a * cross_product_3d(b, c) / 6.;
-          v += tet;
-          moment += tet * (a + b + c) / 4.;
-        }
-      return o + moment / v;
+      const VolumeMoments m = volume_moments(*this, false);
+      return m.origin + m.first / m.volume;
     }
 
 
@@ -156,23 +180,12 @@ namespace cellfront
     EquivalentEllipsoid
     equivalent_ellipsoid(const TriangulatedSurface &surface)
     {
-      // Over the tetrahedra (c, x0, x1, x2), c the centroid:
-      // int y y^T dV = V_t / 20 (sum_k y_k y_k^T + (sum_k y_k)(sum_k y_k)^T)
-      // with y_k the vertices relative to c (the apex contributes zero).
-      const Point<3> c = surface.centroid();
-      const auto    &x = surface.positions();
-      Tensor<2, 3>   M;
-      double         V = 0;
-      for (const auto &t : surface.connectivity())
-        {
-          const Tensor<1, 3> a = x[t[0]] - c, b = x[t[1]] - c, d = x[t[2]] - c;
-          const double       v = a * cross_product_3d(b, d) / 6.;
-          const Tensor<1, 3> s = a + b + d;
-          V += v;
-          M += v / 20.
-               * (outer_product(a, a) + outer_product(b, b)
-                  + outer_product(d, d) + outer_product(s, s));
-        }
+      // Second moments about the centroid c = o + first / V (parallel
+      // axes): M = second - V (c - o)(c - o)^T.
+      const VolumeMoments m = volume_moments(surface, true);
+      const double        V = m.volume;
+      const Tensor<1, 3>  c = m.first / V;
+      const Tensor<2, 3>  M = m.second - V * outer_product(c, c);
       EquivalentEllipsoid e;
       const auto          eig = eigenvectors(SymmetricTensor<2, 3>(M));
       for (unsigned int k = 0; k < 3; ++k)
