@@ -15,6 +15,7 @@
 #include <cmath>
 #include <vector>
 
+#include "table1_units.h"
 #include "tests.h"
 
 using namespace cellfront;
@@ -51,13 +52,7 @@ main()
 
   // Physical units of Table 1: R = 6.5 um, k = 2000 1/s, mu0 = 0.8 mPa s.
   Units units;
-  ParameterAcceptor::declare_all_parameters();
-  ParameterAcceptor::prm.parse_input_from_string(
-    "subsection units\n set system = physical\n"
-    " set cell radius = 6.5\n set shear rate = 2000\n"
-    "end\n");
-  ParameterAcceptor::parse_all_parameters();
-  units.set_reference_viscosity(0.8e-3);
+  cellfront_tests::set_table1_units(units);
   const double R = 6.5; // um per solver length
 
   const adhesion::BondParameters p; // Table 1, paper spring form

@@ -3,6 +3,7 @@
 #include <deal.II/base/symmetric_tensor.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace cellfront
 {
@@ -11,7 +12,7 @@ namespace cellfront
     using namespace dealii;
 
     template <int dim>
-    CellAdhesion<dim>::CellAdhesion(const std::vector<front::Cell<dim>> &cells,
+    CellAdhesion<dim>::CellAdhesion(const Cells              &cells,
                                     const AdhesionParameters &parameters,
                                     const double              channel_height_m,
                                     const Units              &units)
@@ -19,19 +20,29 @@ namespace cellfront
       , wall(create_ligand_wall<dim>(parameters.ligand_wall, channel_height_m))
     {
       for (const auto &c : cells)
-        microvilli.emplace_back(c.membrane,
-                                parameters.n_microvilli,
-                                parameters.depth_spacing_um * 1e-6,
-                                kinetics,
-                                *wall,
-                                units);
+        {
+          unsigned int n = parameters.n_microvilli;
+          if constexpr (dim == 3)
+            if (parameters.microvillus_density > 0)
+              n = std::max<long>(
+                1,
+                std::lround(parameters.microvillus_density * c.reference_area
+                            * units.length_scale * units.length_scale));
+          microvilli.emplace_back(c.membrane,
+                                  n,
+                                  parameters.depth_spacing_um * 1e-6,
+                                  kinetics,
+                                  *wall,
+                                  units,
+                                  parameters.load_radius_um * 1e-6);
+        }
     }
 
 
 
     template <int dim>
     void
-    CellAdhesion<dim>::add_forces(const std::vector<front::Cell<dim>> &cells,
+    CellAdhesion<dim>::add_forces(const Cells                 &cells,
                                   std::vector<Tensor<1, dim>> &forces) const
     {
       unsigned int offset = 0;
@@ -40,9 +51,14 @@ namespace cellfront
           AssertIndexRange(offset + cells[i].membrane.n_markers(),
                            forces.size() + 1);
           microvilli[i].add_forces(cells[i].membrane, &forces[offset]);
-          offset += cells[i].membrane.n_markers();
-          if (cells[i].nucleus)
-            offset += cells[i].nucleus->n_markers();
+          if constexpr (dim == 2)
+            {
+              offset += cells[i].membrane.n_markers();
+              if (cells[i].nucleus)
+                offset += cells[i].nucleus->n_markers();
+            }
+          else
+            offset += cells[i].membrane.n_vertices();
         }
     }
 
@@ -50,15 +66,12 @@ namespace cellfront
 
     template <int dim>
     double
-    CellAdhesion<dim>::stiffest_bond(
-      const std::vector<front::Cell<dim>> &cells) const
+    CellAdhesion<dim>::stiffest_bond(const Cells &cells) const
     {
       double stiffest = 0;
       for (unsigned int i = 0; i < microvilli.size(); ++i)
-        for (const auto &spring : springs(cells, i))
-          stiffest = std::max(stiffest,
-                              eigenvalues(
-                                SymmetricTensor<2, dim>(spring.stiffness))[0]);
+        stiffest
+          = std::max(stiffest, microvilli[i].stiffest(cells[i].membrane));
       return stiffest;
     }
 
@@ -66,8 +79,7 @@ namespace cellfront
 
     template <int dim>
     void
-    CellAdhesion<dim>::advance(const std::vector<front::Cell<dim>> &cells,
-                               const double                         dt)
+    CellAdhesion<dim>::advance(const Cells &cells, const double dt)
     {
       for (unsigned int i = 0; i < microvilli.size(); ++i)
         microvilli[i].advance(cells[i].membrane, dt);
@@ -78,8 +90,7 @@ namespace cellfront
 
     template <int dim>
     std::vector<MicrovilliSummary>
-    CellAdhesion<dim>::summaries(
-      const std::vector<front::Cell<dim>> &cells) const
+    CellAdhesion<dim>::summaries(const Cells &cells) const
     {
       std::vector<MicrovilliSummary> s;
       for (unsigned int i = 0; i < microvilli.size(); ++i)
@@ -88,5 +99,6 @@ namespace cellfront
     }
 
     template class CellAdhesion<2>;
+    template class CellAdhesion<3>;
   } // namespace adhesion
 } // namespace cellfront

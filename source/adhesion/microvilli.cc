@@ -6,6 +6,8 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/symmetric_tensor.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -33,11 +35,31 @@ namespace cellfront
                     Patterns::Integer(1, 100000));
       add_parameter("depth spacing",
                     depth_spacing_um,
-                    "Spacing of microvilli in the depth direction [um]: a 2D "
-                    "force per unit depth is a microvillus's force divided by "
-                    "it. 0: the arc spacing.",
+                    "2D: spacing of microvilli in the depth direction [um]: a "
+                    "2D force per unit depth is a microvillus's force divided "
+                    "by it. 0: the arc spacing. 3D has no depth: it must be "
+                    "0 there.",
                     this->prm,
                     Patterns::Double(0));
+      add_parameter("microvillus density",
+                    microvillus_density,
+                    "3D: microvilli per membrane area [1/um^2], spread evenly "
+                    "over the reference membrane; 0: 'number of microvilli' "
+                    "per cell. The 2D default's (100 on 2 pi R at depth "
+                    "spacing 11 um, R = 6.5 um) is 0.223, i.e. 118 on that "
+                    "sphere. 2D: must be 0.",
+                    this->prm,
+                    Patterns::Double(0, 100));
+      add_parameter("microvillus load radius",
+                    load_radius_um,
+                    "3D: a bonded microvillus passes its force to the "
+                    "membrane within this distance of its base [um], "
+                    "weighted (1 - r^2/a^2)^2 by vertex area, as its root "
+                    "spreads the load into the cortex; 0: a point force on "
+                    "its triangle. The area each microvillus owns at 0.223 "
+                    "per um^2 has the radius 1.19 um. 2D: must be 0.",
+                    this->prm,
+                    Patterns::Double(0, 100));
       add_parameter("spring form",
                     spring_form,
                     "paper: bond length of eq. (16) with k_b. balanced: with "
@@ -138,36 +160,49 @@ namespace cellfront
 
 
     template <int dim>
-    Microvilli<dim>::Microvilli(const front::Front<dim> &membrane,
-                                const unsigned int       n,
-                                const double             depth_spacing_m,
-                                const BondKinetics      &kinetics,
-                                const LigandWall<dim>   &wall,
-                                const Units             &units)
+    Microvilli<dim>::Microvilli(const Membrane        &membrane,
+                                const unsigned int     n,
+                                const double           depth_spacing_m,
+                                const BondKinetics    &kinetics,
+                                const LigandWall<dim> &wall,
+                                const Units           &units,
+                                const double           load_radius_m)
       : kinetics(kinetics)
       , wall(wall)
       , units(units)
+      , load_radius(load_radius_m / metres())
     {
       // The scene rejects adhesion in dimensionless scenes before any work.
       Assert(units.physical(),
              ExcMessage("Microvilli need physical units (rates in 1/s)."));
-      // Equal reference arc spacing; the first microvillus half a spacing
-      // after marker 0.
-      double perimeter = 0;
-      for (unsigned int k = 0; k < membrane.n_markers(); ++k)
-        perimeter += membrane.reference_length(k);
-      const double spacing = perimeter / n;
-      depth_spacing
-        = depth_spacing_m > 0 ? depth_spacing_m : spacing * metres();
-      unsigned int k  = 0;
-      double       s0 = 0; // arc length at the start of segment k
-      for (unsigned int j = 0; j < n; ++j)
+      if constexpr (dim == 2)
         {
-          const double s = (j + 0.5) * spacing;
-          while (s > s0 + membrane.reference_length(k))
-            s0 += membrane.reference_length(k++);
-          microvilli.push_back(
-            Microvillus{k, (s - s0) / membrane.reference_length(k)});
+          // Equal reference arc spacing; the first microvillus half a
+          // spacing after marker 0.
+          double perimeter = 0;
+          for (unsigned int k = 0; k < membrane.n_markers(); ++k)
+            perimeter += membrane.reference_length(k);
+          const double spacing = perimeter / n;
+          const double depth
+            = depth_spacing_m > 0 ? depth_spacing_m : spacing * metres();
+          force_unit = depth * units.stress_scale * units.length_scale * 1e-6;
+          unsigned int k  = 0;
+          double       s0 = 0; // arc length at the start of segment k
+          for (unsigned int j = 0; j < n; ++j)
+            {
+              const double s = (j + 0.5) * spacing;
+              while (s > s0 + membrane.reference_length(k))
+                s0 += membrane.reference_length(k++);
+              microvilli.push_back(Microvillus{
+                ArcPoint{k, (s - s0) / membrane.reference_length(k)}});
+            }
+        }
+      else
+        {
+          (void)depth_spacing_m;
+          force_unit = units.stress_scale * metres() * metres();
+          for (const auto &site : front::evenly_spread_points(membrane, n))
+            microvilli.push_back(Microvillus{site});
         }
       form_bonds(membrane);
       n_formed = 0; // count only those formed after the start
@@ -177,12 +212,34 @@ namespace cellfront
 
     template <int dim>
     Point<dim>
-    Microvilli<dim>::base(const front::Front<dim> &membrane,
-                          const Microvillus       &m) const
+    Microvilli<dim>::base(const Membrane &membrane, const Microvillus &m) const
     {
-      return (membrane.positions()[m.segment]
-              + m.fraction * membrane.segment(m.segment))
-             * metres();
+      if constexpr (dim == 2)
+        return (membrane.positions()[m.site.segment]
+                + m.site.fraction * membrane.segment(m.site.segment))
+               * metres();
+      else
+        return front::position(membrane, m.site) * metres();
+    }
+
+
+
+    template <int dim>
+    Tensor<1, dim>
+    Microvilli<dim>::outward_normal(const Membrane    &membrane,
+                                    const Microvillus &m) const
+    {
+      if constexpr (dim == 2)
+        {
+          // (s_y, -s_x) / |s| of the counter-clockwise front.
+          const Tensor<1, dim> s = membrane.segment(m.site.segment);
+          return Tensor<1, dim>({s[1] / s.norm(), -s[0] / s.norm()});
+        }
+      else
+        {
+          const Tensor<1, dim> n = membrane.area_normal(m.site.triangle);
+          return n / n.norm();
+        }
     }
 
 
@@ -192,8 +249,8 @@ namespace cellfront
     Microvilli<dim>::bond_length(const Point<dim>  &b,
                                  const Microvillus &m) const
     {
-      const double l_x = b.distance(wall.anchor(m.anchor));
-      return kinetics.bond_length(l_x, kinetics.bonds(m.density));
+      return kinetics.bond_length(b.distance(m.anchor),
+                                  kinetics.bonds(m.density));
     }
 
 
@@ -203,7 +260,7 @@ namespace cellfront
     Microvilli<dim>::cluster_force(const Point<dim>  &b,
                                    const Microvillus &m) const
     {
-      const Tensor<1, dim> to_anchor = wall.anchor(m.anchor) - b;
+      const Tensor<1, dim> to_anchor = m.anchor - b;
       const double         l_x       = to_anchor.norm();
       if (l_x == 0.)
         return {};
@@ -215,23 +272,19 @@ namespace cellfront
 
     template <int dim>
     void
-    Microvilli<dim>::form_bonds(const front::Front<dim> &membrane)
+    Microvilli<dim>::form_bonds(const Membrane &membrane)
     {
       const auto &p = kinetics.parameters();
       for (auto &m : microvilli)
         if (!m.bonded)
           {
-            const Point<dim>     b = base(membrane, m);
-            const Tensor<1, dim> s = membrane.segment(m.segment);
-            // The tip, l_mv0 along the outward normal of the
-            // counter-clockwise front, (s_y, -s_x) / |s|.
-            const Tensor<1, dim> outward({s[1] / s.norm(), -s[0] / s.norm()});
-            const double         tip_height
-              = wall.height(b + p.microvillus_length * outward);
+            const Point<dim> b          = base(membrane, m);
+            const double     tip_height = wall.height(
+              b + p.microvillus_length * outward_normal(membrane, m));
             if (tip_height
                 > p.bond_length * (1. + p.formation_tolerance) * (1. + 1e-9))
               continue;
-            m.anchor = wall.coordinate(b);
+            m.anchor = wall.project(b);
             // Equilibrium at the bond length (balanced form: a few fixed-point
             // passes, as l_b depends on n_b).
             m.density = kinetics.equilibrium(p.bond_length);
@@ -246,7 +299,7 @@ namespace cellfront
 
     template <int dim>
     void
-    Microvilli<dim>::advance(const front::Front<dim> &membrane, const double dt)
+    Microvilli<dim>::advance(const Membrane &membrane, const double dt)
     {
       std::vector<double> broken_at; // base x of the clusters broken now
       double rearmost_survivor = std::numeric_limits<double>::infinity();
@@ -282,20 +335,98 @@ namespace cellfront
 
     template <int dim>
     void
-    Microvilli<dim>::add_forces(const front::Front<dim> &membrane,
-                                Tensor<1, dim>          *forces) const
+    Microvilli<dim>::add_forces(const Membrane &membrane,
+                                Tensor<1, dim> *forces) const
     {
-      const unsigned int n_markers = membrane.n_markers();
+      std::vector<double> vertex_areas, weights; // with a load radius
+      // In 3D: share f among the vertices of the base's triangle.
+      const auto to_triangle
+        = [&](const Microvillus &m, const Tensor<1, dim> &f) {
+            if constexpr (dim == 3)
+              {
+                const auto &v = membrane.connectivity()[m.site.triangle];
+                for (unsigned int k = 0; k < 3; ++k)
+                  forces[v[k]] += m.site.weights[k] * f;
+              }
+          };
       for (const auto &m : microvilli)
         if (m.bonded)
           {
-            // Per unit depth, in solver units.
-            const Tensor<1, dim> f = cluster_force(base(membrane, m), m)
-                                     / (depth_spacing * units.stress_scale
-                                        * units.length_scale * 1e-6);
-            forces[m.segment] += (1. - m.fraction) * f;
-            forces[(m.segment + 1) % n_markers] += m.fraction * f;
+            const Tensor<1, dim> f
+              = cluster_force(base(membrane, m), m) / force_unit;
+            if constexpr (dim == 2)
+              {
+                forces[m.site.segment] += (1. - m.site.fraction) * f;
+                forces[(m.site.segment + 1) % membrane.n_markers()]
+                  += m.site.fraction * f;
+              }
+            else if (load_radius == 0.)
+              to_triangle(m, f);
+            else
+              {
+                if (vertex_areas.empty())
+                  {
+                    vertex_areas.assign(membrane.n_vertices(), 0.);
+                    for (unsigned int t = 0; t < membrane.n_triangles(); ++t)
+                      for (const unsigned int v : membrane.connectivity()[t])
+                        vertex_areas[v] += membrane.area_normal(t).norm() / 3.;
+                  }
+                const Point<dim> b   = front::position(membrane, m.site);
+                const auto      &x   = membrane.positions();
+                double           sum = 0;
+                weights.assign(x.size(), 0.);
+                for (unsigned int v = 0; v < x.size(); ++v)
+                  {
+                    const double q
+                      = x[v].distance_square(b) / (load_radius * load_radius);
+                    if (q < 1.)
+                      {
+                        weights[v] = vertex_areas[v] * (1. - q) * (1. - q);
+                        sum += weights[v];
+                      }
+                  }
+                if (sum == 0.) // no vertex within the radius
+                  to_triangle(m, f);
+                else
+                  for (unsigned int v = 0; v < x.size(); ++v)
+                    if (weights[v] > 0)
+                      forces[v] += weights[v] / sum * f;
+              }
           }
+    }
+
+
+
+    template <int dim>
+    Tensor<2, dim>
+    Microvilli<dim>::cluster_stiffness(const Point<dim>  &b,
+                                       const Microvillus &m) const
+    {
+      // b in metres; central differences a small fraction of the bond
+      // length (the force is smooth away from the anchor).
+      const double eps
+        = 1e-4
+          * std::max((m.anchor - b).norm(), kinetics.parameters().bond_length);
+      Tensor<2, dim> k;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          Point<dim> plus = b, minus = b;
+          plus[d] += eps;
+          minus[d] -= eps;
+          const Tensor<1, dim> df
+            = cluster_force(plus, m) - cluster_force(minus, m);
+          // In solver forces (per unit depth in 2D) per solver length.
+          for (unsigned int e = 0; e < dim; ++e)
+            k[e][d] = -metres() / force_unit * df[e] / (2. * eps);
+        }
+      // Symmetric part, negative eigenvalues clipped.
+      const auto eig
+        = eigenvectors(SymmetricTensor<2, dim>(0.5 * (k + transpose(k))));
+      Tensor<2, dim> psd;
+      for (const auto &[value, vector] : eig)
+        if (value > 0)
+          psd += value * outer_product(vector, vector);
+      return psd;
     }
 
 
@@ -303,63 +434,99 @@ namespace cellfront
     template <int dim>
     void
     Microvilli<dim>::add_springs(
-      const front::Front<dim>              &membrane,
+      const Membrane                       &membrane,
       std::vector<front::PointSpring<dim>> &springs) const
     {
-      const unsigned int n_markers = membrane.n_markers();
-      const double       per_depth
-        = 1. / (depth_spacing * units.stress_scale * units.length_scale * 1e-6);
-      for (const auto &m : microvilli)
-        if (m.bonded)
-          {
-            // b in metres; central differences a small fraction of the
-            // bond length (the force is smooth away from the anchor).
-            const Point<dim> b   = base(membrane, m);
-            const double     eps = 1e-4
-                               * std::max((wall.anchor(m.anchor) - b).norm(),
-                                          kinetics.parameters().bond_length);
-            Tensor<2, dim> k;
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                Point<dim> plus = b, minus = b;
-                plus[d] += eps;
-                minus[d] -= eps;
-                const Tensor<1, dim> df
-                  = cluster_force(plus, m) - cluster_force(minus, m);
-                // Per unit depth and per solver length.
-                for (unsigned int e = 0; e < dim; ++e)
-                  k[e][d] = -per_depth * metres() * df[e] / (2. * eps);
-              }
-            // Symmetric part, negative eigenvalues clipped.
-            const auto eig
-              = eigenvectors(SymmetricTensor<2, dim>(0.5 * (k + transpose(k))));
-            Tensor<2, dim> psd;
-            for (const auto &[value, vector] : eig)
-              if (value > 0)
-                psd += value * outer_product(vector, vector);
-            springs.push_back({m.segment,
-                               (m.segment + 1) % n_markers,
-                               1. - m.fraction,
-                               m.fraction,
-                               psd});
-          }
+      if constexpr (dim == 2)
+        {
+          for (const auto &m : microvilli)
+            if (m.bonded)
+              springs.push_back({m.site.segment,
+                                 (m.site.segment + 1) % membrane.n_markers(),
+                                 1. - m.site.fraction,
+                                 m.site.fraction,
+                                 cluster_stiffness(base(membrane, m), m)});
+        }
+      else
+        {
+          (void)membrane;
+          (void)springs;
+          AssertThrow(false, ExcMessage("semi-implicit bonds are 2D only."));
+        }
     }
 
 
 
     template <int dim>
-    MicrovilliSummary
-    Microvilli<dim>::summary(const front::Front<dim> &membrane) const
+    double
+    Microvilli<dim>::stiffest(const Membrane &membrane) const
     {
+      double k = 0;
+      for (const auto &m : microvilli)
+        if (m.bonded)
+          k = std::max(k,
+                       eigenvalues(SymmetricTensor<2, dim>(
+                         cluster_stiffness(base(membrane, m), m)))[0]);
+      return k;
+    }
+
+
+
+    namespace
+    {
+      /// Area of the convex hull of points in a plane (Andrew's monotone
+      /// chain).
+      double
+      convex_hull_area(std::vector<std::array<double, 2>> p)
+      {
+        if (p.size() < 3)
+          return 0.;
+        std::sort(p.begin(), p.end());
+        const auto cross = [](const auto &o, const auto &a, const auto &b) {
+          return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+        };
+        std::vector<std::array<double, 2>> hull(2 * p.size());
+        std::size_t                        k = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+          {
+            while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0)
+              --k;
+            hull[k++] = p[i];
+          }
+        for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i)
+          {
+            while (k >= t && cross(hull[k - 2], hull[k - 1], p[i - 1]) <= 0)
+              --k;
+            hull[k++] = p[i - 1];
+          }
+        double area = 0;
+        for (std::size_t i = 0; i + 1 < k; ++i)
+          area += hull[i][0] * hull[i + 1][1] - hull[i + 1][0] * hull[i][1];
+        return 0.5 * std::abs(area);
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    MicrovilliSummary
+    Microvilli<dim>::summary(const Membrane &membrane) const
+    {
+      const double      nan = std::numeric_limits<double>::quiet_NaN();
       MicrovilliSummary s{0,
                           0.,
-                          std::numeric_limits<double>::quiet_NaN(),
-                          std::numeric_limits<double>::quiet_NaN(),
+                          nan,
+                          nan,
+                          nan,
+                          nan,
+                          0.,
+                          0.,
                           0.,
                           n_ruptures,
                           n_trailing_ruptures,
                           n_formed,
                           first_rupture_trailing};
+      std::vector<std::array<double, 2>> footprint;
       for (const auto &m : microvilli)
         if (m.bonded)
           {
@@ -370,10 +537,47 @@ namespace cellfront
             s.trailing_edge = s.bonded == 1 ? x : std::min(s.trailing_edge, x);
             s.leading_edge  = s.bonded == 1 ? x : std::max(s.leading_edge, x);
             s.max_force     = std::max(s.max_force, cluster_force(b, m).norm());
+            if constexpr (dim == 3)
+              {
+                const Point<dim> w = wall.project(b) / metres();
+                s.near_side
+                  = s.bonded == 1 ? w[2] : std::min(s.near_side, w[2]);
+                s.far_side = s.bonded == 1 ? w[2] : std::max(s.far_side, w[2]);
+                footprint.push_back({{w[0], w[2]}});
+              }
+          }
+      if constexpr (dim == 2)
+        s.footprint = s.bonded > 0 ? s.leading_edge - s.trailing_edge : 0.;
+      else
+        s.footprint = convex_hull_area(footprint);
+
+      // The membrane within reach of the wall: the pieces (segments,
+      // triangles) whose every marker is.
+      const auto  &p = kinetics.parameters();
+      const double reach
+        = (p.microvillus_length + p.bond_length * (1. + p.formation_tolerance))
+          * (1. + 1e-9);
+      const auto near = [&](const Point<dim> &x) {
+        return wall.height(x * metres()) <= reach;
+      };
+      const auto &x = membrane.positions();
+      if constexpr (dim == 2)
+        {
+          for (unsigned int k = 0; k < x.size(); ++k)
+            if (near(x[k]) && near(x[(k + 1) % x.size()]))
+              s.contact += x[k].distance(x[(k + 1) % x.size()]);
+        }
+      else
+        for (unsigned int t = 0; t < membrane.n_triangles(); ++t)
+          {
+            const auto &v = membrane.connectivity()[t];
+            if (near(x[v[0]]) && near(x[v[1]]) && near(x[v[2]]))
+              s.contact += membrane.area_normal(t).norm();
           }
       return s;
     }
 
     template class Microvilli<2>;
+    template class Microvilli<3>;
   } // namespace adhesion
 } // namespace cellfront

@@ -76,7 +76,10 @@ namespace cellfront
       "c_b = 6.1 with 90 microvilli, d = 11 um and the small-strain modulus, "
       "and above about 10 with "
       "60 microvilli, d = 5 um and Eq. 12's modulus; 4.5 keeps a margin of "
-      "1.35 below the lower.",
+      "1.35 below the lower. In 3D a cluster is a point spring spread over "
+      "the finest cells h: dt <= c_b mu0 h / k_max (k_max in N/m); there the "
+      "forces oscillate at 36 and blow up at 72 (prm/detachment_3d.prm, "
+      "doc/detachment_3d.md).",
       this->prm,
       Patterns::Double(0, 1000));
     add_parameter("maximum CFL",

@@ -1,3 +1,4 @@
+#include <cellfront/adhesion/cell_adhesion.h>
 #include <cellfront/coupling/immersed_surfaces.h>
 
 #include <deal.II/base/exceptions.h>
@@ -72,9 +73,11 @@ namespace cellfront
 
 
     void
-    ImmersedSurfaces::update_forces()
+    ImmersedSurfaces::update_forces(const adhesion::CellAdhesion<3> *adhesion)
     {
-      if (forces_markers == static_cast<long>(markers_version))
+      const long bonds = adhesion ? static_cast<long>(adhesion->version()) : 0;
+      if (forces_markers == static_cast<long>(markers_version)
+          && forces_bonds == bonds)
         return;
       vertex_forces                 = front::surface_forces(cell_list);
       const std::vector<Point<3>> x = markers();
@@ -82,9 +85,17 @@ namespace cellfront
         for (unsigned int m = 0; m < x.size(); ++m)
           work += 0.5 * (work_forces[m] + vertex_forces[m])
                   * (x[m] - work_markers[m]);
-      work_markers   = x;
-      work_forces    = vertex_forces;
+      work_markers = x;
+      work_forces  = vertex_forces;
+      bond_forces.assign(vertex_forces.size(), Tensor<1, 3>());
+      if (adhesion)
+        {
+          adhesion->add_forces(cell_list, bond_forces);
+          for (unsigned int m = 0; m < vertex_forces.size(); ++m)
+            vertex_forces[m] += bond_forces[m];
+        }
       forces_markers = markers_version;
+      forces_bonds   = bonds;
     }
 
 
@@ -121,24 +132,30 @@ namespace cellfront
                                    "non-finite."));
         }
       set_all_markers(x);
+      // A triangle folded over when its normal turns against the mean of its
+      // vertices' normals.
+      const auto check_folds = [this](const unsigned int i) {
+        const auto &s       = cell_list[i].membrane;
+        const auto  normals = s.vertex_normals();
+        for (unsigned int t = 0; t < s.n_triangles(); ++t)
+          {
+            const auto  &v = s.connectivity()[t];
+            const double folded
+              = s.area_normal(t)
+                * (normals[v[0]] + normals[v[1]] + normals[v[2]]);
+            AssertThrow(folded > 0,
+                        ExcMessage("the membrane of cell " + std::to_string(i)
+                                   + " folded (triangle " + std::to_string(t)
+                                   + " turned over): the time step is too "
+                                     "large for this stiffness and mesh, or "
+                                     "the mesh too coarse for the membrane's "
+                                     "creases (doc/detachment_3d.md)."));
+          }
+      };
       for (unsigned int i = 0; i < cell_list.size(); ++i)
         {
           const auto &s = cell_list[i].membrane;
-          // A triangle folded over when its normal turns against the mean
-          // of its vertices' normals.
-          const auto normals = s.vertex_normals();
-          for (unsigned int t = 0; t < s.n_triangles(); ++t)
-            {
-              const auto  &v = s.connectivity()[t];
-              const double folded
-                = s.area_normal(t)
-                  * (normals[v[0]] + normals[v[1]] + normals[v[2]]);
-              AssertThrow(folded > 0,
-                          ExcMessage("the membrane of cell " + std::to_string(i)
-                                     + " folded (triangle " + std::to_string(t)
-                                     + " turned over): the time step is too "
-                                       "large for this stiffness and mesh."));
-            }
+          check_folds(i);
           const double change = s.volume() / cell_list[i].reference_volume - 1.;
           largest_drift       = std::max(largest_drift, std::abs(change));
           AssertThrow(std::abs(change) <= parameters.maximum_area_change,
@@ -154,6 +171,11 @@ namespace cellfront
           for (auto &c : cell_list)
             c.membrane.restore_volume(c.reference_volume);
           ++markers_version;
+          // The correction moves every vertex a little along its normal: a
+          // triangle on the edge of folding can turn over there, and a state
+          // that passes must be one a retried step can continue from.
+          for (unsigned int i = 0; i < cell_list.size(); ++i)
+            check_folds(i);
         }
     }
   } // namespace coupling

@@ -1,3 +1,4 @@
+#include <cellfront/adhesion/microvilli.h>
 #include <cellfront/core/output_check.h>
 #include <cellfront/core/units.h>
 #include <cellfront/diagnostics/surface_diagnostics.h>
@@ -34,11 +35,13 @@ namespace cellfront
 
     SurfaceDiagnostics::SurfaceDiagnostics(const std::string &directory,
                                            const Units       &units,
-                                           const MPI_Comm     comm)
+                                           const MPI_Comm     comm,
+                                           const bool         with_adhesion)
       : directory(directory + "/")
       , units(units)
       , comm(comm)
       , root(Utilities::MPI::this_mpi_process(comm) == 0)
+      , with_adhesion(with_adhesion)
     {
       const std::string file = this->directory + "cells.csv";
       if (root)
@@ -59,18 +62,37 @@ namespace cellfront
           << "area_change [-], x_c, y_c, z_c [" << L
           << "], D12 [-], theta [rad], a1, a2, a3 [" << L
           << "] (semi-axes of the ellipsoid with the same volume moments), "
-             "D_profile [-] (of the contour in the plane z = z_c)\n"
-          << "time_k,time,cell,volume,volume_change,area_change,x_c,y_c,z_c,"
-             "D12,theta,a1,a2,a3,D_profile\n";
+             "D_profile [-] (of the contour in the plane z = z_c)";
+      if (with_adhesion)
+        csv << ", bonded_microvilli, bonds, trailing_edge, leading_edge, "
+               "near_side, far_side ["
+            << L
+            << "] (extent in x and z of the "
+               "bonded bases; empty when none is bonded), footprint ["
+            << L
+            << "^2] (convex hull of the bonded bases on the wall), "
+               "contact_area ["
+            << L
+            << "^2] (membrane within l_mv0 + l_b0 of the wall), "
+               "max_bond_force [pN]";
+      csv << "\ntime_k,time,cell,volume,volume_change,area_change,x_c,y_c,z_c,"
+             "D12,theta,a1,a2,a3,D_profile";
+      if (with_adhesion)
+        csv << ",bonded_microvilli,bonds,trailing_edge,leading_edge,near_side,"
+               "far_side,footprint,contact_area,max_bond_force";
+      csv << '\n';
     }
 
 
 
     void
     SurfaceDiagnostics::write_time_series(
-      const double                           time,
-      const std::vector<front::SurfaceCell> &cells)
+      const double                                    time,
+      const std::vector<front::SurfaceCell>          &cells,
+      const std::vector<adhesion::MicrovilliSummary> &adhesion)
     {
+      Assert(adhesion.size() == (with_adhesion ? cells.size() : 0),
+             ExcDimensionMismatch(adhesion.size(), cells.size()));
       const double L = units.length_scale;
       const double t_out
         = units.physical() ? time * units.time_scale * 1e3 : time;
@@ -86,7 +108,21 @@ namespace cellfront
                 << m.centroid[1] * L << ',' << m.centroid[2] * L << ',' << m.D
                 << ',' << m.theta << ',' << m.semi_axes[0] * L << ','
                 << m.semi_axes[1] * L << ',' << m.semi_axes[2] * L << ','
-                << m.profile_D << '\n';
+                << m.profile_D;
+          if (root && with_adhesion)
+            {
+              const auto &a = adhesion[i];
+              csv << ',' << a.bonded << ',' << a.bonds << ',';
+              if (a.bonded > 0)
+                csv << a.trailing_edge * L << ',' << a.leading_edge * L << ','
+                    << a.near_side * L << ',' << a.far_side * L;
+              else
+                csv << ",,,";
+              csv << ',' << a.footprint * L * L << ',' << a.contact * L * L
+                  << ',' << a.max_force * 1e12;
+            }
+          if (root)
+            csv << '\n';
         }
       if (root)
         csv.flush();
@@ -104,6 +140,7 @@ namespace cellfront
       const double                           time,
       const std::vector<front::SurfaceCell> &cells,
       const std::vector<Tensor<1, 3>>       &forces,
+      const std::vector<Tensor<1, 3>>       &bond_forces,
       const bool                             last_good)
     {
       const std::string name
@@ -128,6 +165,11 @@ namespace cellfront
                  "Name=\"force\" NumberOfComponents=\"3\" format=\"ascii\">\n"
               << std::setprecision(8);
           for (const auto &f : forces)
+            out << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
+          out << "</DataArray>\n<DataArray type=\"Float64\" "
+                 "Name=\"adhesion force\" NumberOfComponents=\"3\" "
+                 "format=\"ascii\">\n";
+          for (const auto &f : bond_forces)
             out << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
           out << "</DataArray>\n</PointData>\n<Points>\n<DataArray "
                  "type=\"Float64\" NumberOfComponents=\"3\" "

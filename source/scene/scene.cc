@@ -43,8 +43,8 @@ namespace cellfront
     /// diagnostics (not instantiated for 3D).
     template <int dim>
     constexpr bool with_cells = (dim == 2);
-    /// Cells in 3D: triangulated membranes (coupling::ImmersedSurfaces),
-    /// without adhesion, nucleus or indicator yet (equal fluids).
+    /// Cells in 3D: triangulated membranes (coupling::ImmersedSurfaces)
+    /// with adhesion, without nucleus or indicator yet (equal fluids).
     template <int dim>
     constexpr bool with_surfaces = (dim == 3);
 
@@ -96,6 +96,9 @@ namespace cellfront
       report() const;
       void
       compute_errors();
+      /// The bonds of every cell (empty without adhesion).
+      std::vector<adhesion::MicrovilliSummary>
+      bond_summaries() const;
 
       /// Checkpoints (cellfront/core/checkpoint.h): due after this step?
       bool
@@ -140,6 +143,11 @@ namespace cellfront
       unsigned int                                       output_index = 0;
       std::unique_ptr<diagnostics::CellDiagnostics<dim>> cell_diagnostics;
       diagnostics::DetachmentMonitor                     detachment;
+      /// The bonds at the start, and the 3D cells' shape and bonds when the
+      /// last bond broke (for the report).
+      std::vector<adhesion::MicrovilliSummary> initial_bonds,
+        bonds_at_detachment;
+      std::vector<double> deformation_at_detachment, inclination_at_detachment;
       /// D of the first cell over the run, for the end-of-run report.
       std::vector<double> deformation_history;
       /// The membranes' energy at the start.
@@ -205,6 +213,15 @@ namespace cellfront
             scene.adaptation.minimum_level,
             scene.adaptation.maximum_level);
       };
+      // The bonds of the cells' membranes to the ligand wall, if any.
+      const auto make_adhesion = [&](const auto &cells) {
+        if (scene.adhesion_parameters.enabled())
+          adhesion = std::make_unique<adhesion::CellAdhesion<dim>>(
+            cells,
+            scene.adhesion_parameters,
+            scene.mesh.height(units) * units.length_scale * 1e-6,
+            units);
+      };
       if constexpr (with_cells<dim>)
         if (!scene.cell_population.empty())
           {
@@ -220,12 +237,7 @@ namespace cellfront
                 0.5 * (1. + cells.cytoplasm_viscosity / mu0),
                 0.5 * (cells.cytoplasm_viscosity + cells.nucleus_viscosity)
                   / mu0));
-            if (scene.adhesion_parameters.enabled())
-              adhesion = std::make_unique<adhesion::CellAdhesion<dim>>(
-                fronts->cells(),
-                scene.adhesion_parameters,
-                scene.mesh.height(units) * units.length_scale * 1e-6,
-                units);
+            make_adhesion(fronts->cells());
             scene.material.set_cells(
               [this](const typename Triangulation<dim>::active_cell_iterator &c,
                      const std::vector<Point<dim>> &points,
@@ -279,6 +291,7 @@ namespace cellfront
                 typename flow::NavierStokesProjection<dim>::VectorType &rhs) {
                 surfaces->spread_forces(constraints, rhs);
               });
+            make_adhesion(surfaces->cells());
             make_band(surfaces->support_radius());
             if (band)
               band->fit(triangulation, surfaces->cells());
@@ -318,36 +331,37 @@ namespace cellfront
       if constexpr (with_surfaces<dim>)
         if (surfaces)
           {
-            surfaces->update_forces();
+            surfaces->update_forces(adhesion.get());
             initial_energy = surfaces->membrane_energy();
             surface_diagnostics
               = std::make_unique<diagnostics::SurfaceDiagnostics>(
                 scene.control.output_directory,
                 units,
-                scene.mpi_communicator);
-            surface_diagnostics->write_time_series(clock.time(),
-                                                   surfaces->cells());
+                scene.mpi_communicator,
+                adhesion != nullptr);
           }
       if (resuming)
         {
           load_checkpoint(checkpoint::find(scene.resume_folder));
           return;
         }
+      const auto a  = bond_summaries();
+      initial_bonds = a;
       if constexpr (with_cells<dim>)
         if (fronts)
-          {
-            const auto a = adhesion ?
-                             adhesion->summaries(fronts->cells()) :
-                             std::vector<adhesion::MicrovilliSummary>();
-            cell_diagnostics->write_time_series(clock.time(),
-                                                fronts->cells(),
-                                                fronts->tensions(),
-                                                a);
-            for (unsigned int i = 0; i < a.size(); ++i)
-              scene.pcout << "cell " << i << ": " << a[i].bonded
-                          << " bonded microvilli at the start, "
-                          << std::lround(a[i].bonds) << " bonds" << std::endl;
-          }
+          cell_diagnostics->write_time_series(clock.time(),
+                                              fronts->cells(),
+                                              fronts->tensions(),
+                                              a);
+      if constexpr (with_surfaces<dim>)
+        if (surfaces)
+          surface_diagnostics->write_time_series(clock.time(),
+                                                 surfaces->cells(),
+                                                 a);
+      for (unsigned int i = 0; i < a.size(); ++i)
+        scene.pcout << "cell " << i << ": " << a[i].bonded
+                    << " bonded microvilli at the start, "
+                    << std::lround(a[i].bonds) << " bonds" << std::endl;
       if (scene.control.output_interval > 0)
         write_output();
     }
@@ -387,7 +401,7 @@ namespace cellfront
           {
             TimerOutput::Scope scope(timer, "fronts");
             surfaces->begin_step(solver->velocity());
-            surfaces->update_forces();
+            surfaces->update_forces(adhesion.get());
           }
       // Flow: velocity, pressure, correction.
       solver->advance(dt);
@@ -406,6 +420,8 @@ namespace cellfront
           {
             TimerOutput::Scope scope(timer, "fronts");
             surfaces->move_markers(solver->velocity(), dt);
+            if (adhesion)
+              adhesion->advance(surfaces->cells(), dt);
           }
     }
 
@@ -538,6 +554,15 @@ namespace cellfront
             const double stiffest = front::stiffest_triangle(surfaces->cells());
             if (stiffest > 0)
               bound(control.membrane_stability * h / stiffest, "membrane");
+            // A bond is a point spring on the membrane: its force spreads
+            // over a kernel of width ~h, so dt <= c_b mu0 h / k_max, the 2D
+            // bound with the depth spacing replaced by h.
+            if (adhesion && control.bond_stability > 0)
+              {
+                const double k = adhesion->stiffest_bond(surfaces->cells());
+                if (k > 0)
+                  bound(control.bond_stability * h / k, "bonds");
+              }
           }
       if (control.maximum_time_step > 0)
         bound(control.maximum_time_step / scene.units.time_scale, "maximum");
@@ -557,9 +582,8 @@ namespace cellfront
       if constexpr (with_cells<dim>)
         if (fronts)
           s.fronts = fronts->save();
-      if constexpr (with_cells<dim>)
-        if (adhesion)
-          s.bonds = adhesion->save();
+      if (adhesion)
+        s.bonds = adhesion->save();
       return s;
     }
 
@@ -576,9 +600,8 @@ namespace cellfront
       if constexpr (with_cells<dim>)
         if (fronts)
           fronts->restore(s.fronts);
-      if constexpr (with_cells<dim>)
-        if (adhesion)
-          adhesion->restore(s.bonds);
+      if (adhesion)
+        adhesion->restore(s.bonds);
     }
 
 
@@ -594,26 +617,40 @@ namespace cellfront
         if (fronts)
           {
             fronts->update_forces(adhesion.get());
-            const auto a = adhesion ?
-                             adhesion->summaries(fronts->cells()) :
-                             std::vector<adhesion::MicrovilliSummary>();
             cell_diagnostics->write_time_series(solver->time(),
                                                 fronts->cells(),
                                                 fronts->tensions(),
-                                                a);
+                                                bond_summaries());
             deformation_history.push_back(cell_diagnostics->last()[0].D);
-            if (adhesion)
-              detachment.update(solver->time(), a);
           }
       if constexpr (with_surfaces<dim>)
         if (surfaces)
           {
             // The forces at the new vertices, and the work up to them.
-            surfaces->update_forces();
+            surfaces->update_forces(adhesion.get());
             surface_diagnostics->write_time_series(solver->time(),
-                                                   surfaces->cells());
+                                                   surfaces->cells(),
+                                                   bond_summaries());
             deformation_history.push_back(surface_diagnostics->last()[0].D);
           }
+      if (adhesion)
+        {
+          const auto a = bond_summaries();
+          detachment.update(solver->time(), a);
+          if constexpr (with_surfaces<dim>)
+            if (detachment.detached()
+                && detachment.detachment_time() == solver->time())
+              {
+                bonds_at_detachment = a;
+                deformation_at_detachment.clear();
+                inclination_at_detachment.clear();
+                for (const auto &m : surface_diagnostics->last())
+                  {
+                    deformation_at_detachment.push_back(m.D);
+                    inclination_at_detachment.push_back(m.theta);
+                  }
+              }
+        }
       if (control.steady_state_tolerance > 0
           && solver->relative_change() < control.steady_state_tolerance)
         steady = true;
@@ -733,11 +770,12 @@ namespace cellfront
       if constexpr (with_surfaces<dim>)
         if (surfaces)
           {
-            surfaces->update_forces();
+            surfaces->update_forces(adhesion.get());
             surface_diagnostics->write_surfaces(output_index,
                                                 solver->time(),
                                                 surfaces->cells(),
                                                 surfaces->forces(),
+                                                surfaces->adhesion_forces(),
                                                 last_good);
           }
       if (last_good)
@@ -871,50 +909,88 @@ namespace cellfront
               pcout << std::endl;
             }
         }
-      if constexpr (with_cells<dim>)
-        if (adhesion)
-          {
-            const auto a = adhesion->summaries(fronts->cells());
-            for (unsigned int i = 0; i < a.size(); ++i)
-              {
-                std::snprintf(line,
-                              sizeof(line),
-                              "cell %u: %u bonded microvilli at the end; %u "
-                              "clusters formed after the start, %u broken, "
-                              "%u of them rearmost; first rupture at the "
-                              "trailing edge: %s\n",
-                              i,
-                              a[i].bonded,
-                              a[i].formed,
-                              a[i].ruptures,
-                              a[i].trailing_ruptures,
-                              a[i].ruptures == 0          ? "none" :
-                              a[i].first_rupture_trailing ? "yes" :
-                                                            "no");
-                pcout << line;
-              }
-            if (detachment.detached())
-              {
-                std::snprintf(line,
-                              sizeof(line),
-                              "detached: contact time t_c = %.3g [%s]",
-                              detachment.detachment_time(),
-                              units.time_unit().c_str());
-                pcout << line;
-                if (units.physical())
-                  {
-                    std::snprintf(line,
-                                  sizeof(line),
-                                  " = %.3g ms",
-                                  detachment.detachment_time()
-                                    * units.time_scale * 1e3);
-                    pcout << line;
-                  }
-                pcout << std::endl;
-              }
-            else
-              pcout << "not detached at the end" << std::endl;
-          }
+      if (adhesion)
+        {
+          const auto a = bond_summaries();
+          for (unsigned int i = 0; i < a.size(); ++i)
+            {
+              std::snprintf(line,
+                            sizeof(line),
+                            "cell %u: %u bonded microvilli at the end; %u "
+                            "clusters formed after the start, %u broken, "
+                            "%u of them rearmost; first rupture at the "
+                            "trailing edge: %s\n",
+                            i,
+                            a[i].bonded,
+                            a[i].formed,
+                            a[i].ruptures,
+                            a[i].trailing_ruptures,
+                            a[i].ruptures == 0          ? "none" :
+                            a[i].first_rupture_trailing ? "yes" :
+                                                          "no");
+              pcout << line;
+            }
+          if constexpr (with_surfaces<dim>)
+            {
+              // The contact in 3D (lengths in the file's units).
+              const double L = units.length_scale;
+              for (unsigned int i = 0; i < initial_bonds.size(); ++i)
+                {
+                  const auto &b = initial_bonds[i];
+                  std::snprintf(line,
+                                sizeof(line),
+                                "cell %u at the start: contact area %.3g, "
+                                "footprint of the bonded microvilli %.3g "
+                                "[%s^2], x in [%.3g, %.3g], z in [%.3g, "
+                                "%.3g] [%s]\n",
+                                i,
+                                b.contact * L * L,
+                                b.footprint * L * L,
+                                units.physical() ? "um" : "-",
+                                b.trailing_edge * L,
+                                b.leading_edge * L,
+                                b.near_side * L,
+                                b.far_side * L,
+                                units.physical() ? "um" : "-");
+                  pcout << line;
+                  if (!bonds_at_detachment.empty())
+                    {
+                      std::snprintf(
+                        line,
+                        sizeof(line),
+                        "cell %u at t_c: D12 = %.3f, theta/pi = %.3f, "
+                        "contact area %.3g [%s^2]\n",
+                        i,
+                        deformation_at_detachment[i],
+                        inclination_at_detachment[i] / M_PI,
+                        bonds_at_detachment[i].contact * L * L,
+                        units.physical() ? "um" : "-");
+                      pcout << line;
+                    }
+                }
+            }
+          if (detachment.detached())
+            {
+              std::snprintf(line,
+                            sizeof(line),
+                            "detached: contact time t_c = %.3g [%s]",
+                            detachment.detachment_time(),
+                            units.time_unit().c_str());
+              pcout << line;
+              if (units.physical())
+                {
+                  std::snprintf(line,
+                                sizeof(line),
+                                " = %.3g ms",
+                                detachment.detachment_time() * units.time_scale
+                                  * 1e3);
+                  pcout << line;
+                }
+              pcout << std::endl;
+            }
+          else
+            pcout << "not detached at the end" << std::endl;
+        }
       if (scene.checkpoint.print_final_state)
         print_final_state();
       if (scene.control.steady_state_tolerance > 0)
@@ -961,6 +1037,20 @@ namespace cellfront
 
 
     template <int dim>
+    std::vector<adhesion::MicrovilliSummary>
+    Scene<dim>::Run::bond_summaries() const
+    {
+      if (!adhesion)
+        return {};
+      if constexpr (with_cells<dim>)
+        return adhesion->summaries(fronts->cells());
+      else
+        return adhesion->summaries(surfaces->cells());
+    }
+
+
+
+    template <int dim>
     bool
     Scene<dim>::Run::checkpoint_due()
     {
@@ -997,10 +1087,13 @@ namespace cellfront
                                + " there, " + std::to_string(value)
                                + " here)."));
       };
-      std::string magic = "cellfront checkpoint 2";
+      // Version 3: bond anchors are wall points (2026-12-15).
+      std::string magic = "cellfront checkpoint 3";
       ar(magic);
-      AssertThrow(magic == "cellfront checkpoint 2",
-                  ExcMessage("not a cellfront checkpoint (state.bin)."));
+      AssertThrow(magic == "cellfront checkpoint 3",
+                  ExcMessage("not a cellfront checkpoint of this version "
+                             "(state.bin): written by another version of "
+                             "cellfront, or not a checkpoint."));
       same(static_cast<unsigned int>(dim), "dimension");
       unsigned int       n_cells   = 0;
       unsigned long long n_markers = 0;

@@ -264,16 +264,28 @@ namespace cellfront
                                    + error_message(e)));
           }
 
-      // Cells in 3D: one capsule model so far, triangulated membranes in
-      // fluids of equal properties; what they do not have is refused here.
+      // Cells in 3D: triangulated membranes in fluids of equal properties,
+      // with or without bonds; what they do not have is refused here.
+      AssertThrow(dim == 3 || adhesion_parameters.load_radius_um == 0.,
+                  ExcMessage("adhesion/microvillus load radius is 3D only; in "
+                             "2D it must be 0."));
+      AssertThrow(dim == 3 || adhesion_parameters.microvillus_density == 0.,
+                  ExcMessage("adhesion/microvillus density is 3D only; in 2D "
+                             "it must be 0 (give the number of microvilli and "
+                             "the depth spacing)."));
       if (dim == 3 && !cell_population.empty())
         {
           const auto &c = cell_population;
-          AssertThrow(!adhesion_parameters.enabled(),
-                      ExcMessage("adhesion/ligand wall = "
-                                 + adhesion_parameters.ligand_wall
-                                 + " with dimension = 3: adhesion in 3D is not "
-                                   "implemented yet; set it to none."));
+          AssertThrow(adhesion_parameters.depth_spacing_um == 0.,
+                      ExcMessage("adhesion/depth spacing = "
+                                 + str(adhesion_parameters.depth_spacing_um)
+                                 + " with dimension = 3: a 3D microvillus is "
+                                   "one microvillus, there is no depth "
+                                   "spacing; it must be 0."));
+          AssertThrow(!adhesion_parameters.enabled()
+                        || !coupling_parameters.semi_implicit_bonds,
+                      ExcMessage("front coupling/semi-implicit bonds is 2D "
+                                 "only; with dimension = 3 it must be false."));
           AssertThrow(
             c.cytoplasm_density
                 == material.constant_density() * units.density_scale
@@ -454,14 +466,22 @@ namespace cellfront
                     lo = std::min(lo, p[d]);
                     hi = std::max(hi, p[d]);
                   }
-                AssertThrow(lo >= h && hi <= size[d] - h,
+                // The ligand wall it may touch (it sits l_mv0 + l_b0 above).
+                const std::string &wall      = adhesion_parameters.ligand_wall;
+                const bool         on_bottom = d == 1 && wall == "bottom";
+                const bool         on_top    = d == 1 && wall == "top";
+                AssertThrow((on_bottom ? lo >= 0. : lo >= h)
+                              && (on_top ? hi <= size[d] : hi <= size[d] - h),
                             ExcMessage(
                               "cells/centres: cell " + std::to_string(i)
                               + " spans [" + str(lo * s) + ", " + str(hi * s)
                               + "]" + u + " in direction " + "xyz"[d]
                               + "; every cell must lie inside the channel, at "
                                 "least one finest mesh cell (h = "
-                              + str(h * s) + u + ") from every side."));
+                              + str(h * s) + u
+                              + ") from every side except the ligand wall "
+                                "(adhesion/ligand wall = "
+                              + wall + "), which it may touch."));
               }
             const double r
               = std::cbrt(3. * surface_cells[i].reference_volume / (4. * M_PI));

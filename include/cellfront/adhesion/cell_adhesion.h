@@ -4,6 +4,7 @@
 #include <cellfront/adhesion/ligand_wall.h>
 #include <cellfront/adhesion/microvilli.h>
 #include <cellfront/front/cell_population.h>
+#include <cellfront/front/surface_cell.h>
 
 #include <deal.II/base/tensor.h>
 
@@ -17,53 +18,58 @@ namespace cellfront
     /**
      * The adhesion of a scene's cells: the ligand wall, the bond kinetics,
      * and the microvilli of every cell membrane. Marker vectors run over all
-     * fronts in the order of front::membrane_forces() (nuclei carry no
-     * microvilli).
+     * fronts in the order of front::membrane_forces() in 2D (nuclei carry
+     * no microvilli), front::all_vertices() in 3D.
      */
     template <int dim>
     class CellAdhesion
     {
     public:
-      CellAdhesion(const std::vector<front::Cell<dim>> &cells,
-                   const AdhesionParameters            &parameters,
-                   const double                         channel_height_m,
-                   const Units                         &units);
+      /// The cells of a scene: Cell<2> with polyline fronts, or SurfaceCell.
+      using Cells = std::conditional_t<dim == 2,
+                                       std::vector<front::Cell<2>>,
+                                       std::vector<front::SurfaceCell>>;
+
+      CellAdhesion(const Cells              &cells,
+                   const AdhesionParameters &parameters,
+                   const double              channel_height_m,
+                   const Units              &units);
       // The microvilli refer to the kinetics and the wall held here.
       CellAdhesion(const CellAdhesion &) = delete;
       CellAdhesion &
       operator=(const CellAdhesion &)
         = delete;
 
-      /// Add the bond forces (per unit depth, solver units) to marker forces.
+      /// Add the bond forces (solver units, per unit depth in 2D) to marker
+      /// forces.
       void
-      add_forces(const std::vector<front::Cell<dim>> &cells,
+      add_forces(const Cells                         &cells,
                  std::vector<dealii::Tensor<1, dim>> &forces) const;
 
       /// The bonds of cell `cell` as springs on its membrane's markers
       /// (Microvilli::add_springs()).
       std::vector<front::PointSpring<dim>>
-      springs(const std::vector<front::Cell<dim>> &cells,
-              const unsigned int                   cell) const
+      springs(const Cells &cells, const unsigned int cell) const
       {
         std::vector<front::PointSpring<dim>> s;
         microvilli[cell].add_springs(cells[cell].membrane, s);
         return s;
       }
 
-      /// The largest eigenvalue of any bonded cluster's stiffness (per unit
-      /// depth, solver units; 0 without bonds): what limits an explicit
-      /// time step through the bonds.
+      /// The largest eigenvalue of any bonded cluster's stiffness (solver
+      /// units, per unit depth in 2D; 0 without bonds): what limits an
+      /// explicit time step through the bonds.
       double
-      stiffest_bond(const std::vector<front::Cell<dim>> &cells) const;
+      stiffest_bond(const Cells &cells) const;
 
       /// Evolve the bonds over dt (solver units) at the current membrane
       /// positions: break, then form.
       void
-      advance(const std::vector<front::Cell<dim>> &cells, const double dt);
+      advance(const Cells &cells, const double dt);
 
       /// The state of every cell's microvilli.
       std::vector<MicrovilliSummary>
-      summaries(const std::vector<front::Cell<dim>> &cells) const;
+      summaries(const Cells &cells) const;
 
       /// The bonds, to go back to (a step is being retried).
       using State = std::vector<Microvilli<dim>>;

@@ -13,7 +13,7 @@ namespace cellfront
     /**
      * The surface that carries the ligands, in metres. A microvillus bonds
      * where its tip comes within a bond length of it; a bond is anchored at
-     * a point of it, named by a coordinate along it. One implementation per
+     * the wall point closest to the base when it forms. One implementation per
      * kind of wall, chosen by name (adhesion/ligand wall) through
      * create_ligand_wall().
      */
@@ -31,14 +31,14 @@ namespace cellfront
       virtual dealii::Tensor<1, dim>
       normal(const dealii::Point<dim> &p) const = 0;
 
-      /// Coordinate along the wall (in the flow direction) of the wall point
-      /// closest to p: where a bond formed at p is anchored.
+      /// Coordinate along the wall in the flow direction of the wall point
+      /// closest to p (for the edges of the contact).
       virtual double
       coordinate(const dealii::Point<dim> &p) const = 0;
 
-      /// The wall point of an anchor coordinate.
+      /// The wall point closest to p: where a bond formed at p is anchored.
       virtual dealii::Point<dim>
-      anchor(const double coordinate) const = 0;
+      project(const dealii::Point<dim> &p) const = 0;
     };
 
     /// A plane wall of the channel: `origin` on it, `normal` into the fluid,
@@ -66,11 +66,9 @@ namespace cellfront
         return p[0];
       }
       dealii::Point<dim>
-      anchor(const double x) const override
+      project(const dealii::Point<dim> &p) const override
       {
-        dealii::Point<dim> a = origin;
-        a[0]                 = x;
-        return a;
+        return p - height(p) * unit_normal;
       }
 
     private:

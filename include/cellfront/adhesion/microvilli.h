@@ -3,12 +3,14 @@
 #include <cellfront/adhesion/bond_kinetics.h>
 #include <cellfront/core/units.h>
 #include <cellfront/front/semi_implicit_membrane.h>
+#include <cellfront/front/triangulated_surface.h>
 
 #include <deal.II/base/parameter_acceptor.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace cellfront
@@ -44,6 +46,11 @@ namespace cellfront
       std::string  ligand_wall      = "none";
       unsigned int n_microvilli     = 60;
       double       depth_spacing_um = 0.;
+      /// 3D: microvilli per membrane area [1/um^2]; 0: n_microvilli.
+      double microvillus_density = 0.;
+      /// 3D: radius [um] over which a bonded microvillus passes its force to
+      /// the membrane; 0: a point force on its triangle.
+      double load_radius_um = 0.;
 
     private:
       std::string spring_form           = "paper";
@@ -67,8 +74,16 @@ namespace cellfront
     {
       unsigned int bonded;
       double       bonds;
-      double       trailing_edge;          ///< smallest x of a bonded base
-      double       leading_edge;           ///< largest x of a bonded base
+      double       trailing_edge; ///< smallest x of a bonded base
+      double       leading_edge;  ///< largest x of a bonded base
+      double       near_side;     ///< 3D: smallest z of one
+      double       far_side;      ///< 3D: largest z of one
+      /// 3D: area of the convex hull of the bonded bases' wall points (the
+      /// footprint of the bonds); 2D: leading - trailing edge.
+      double footprint;
+      /// The membrane within a microvillus's reach of the wall, l_mv0 + l_b0
+      /// (3D: area, 2D: the length of that part of the front).
+      double       contact;
       double       max_force;              ///< largest cluster force [N]
       unsigned int ruptures;               ///< clusters broken so far
       unsigned int trailing_ruptures;      ///< of which none bonded behind
@@ -76,53 +91,94 @@ namespace cellfront
       bool         first_rupture_trailing; ///< the first rupture was rearmost
     };
 
+    /// The membrane that carries the microvilli: a polyline in 2D, a
+    /// triangulated surface in 3D.
+    template <int dim>
+    using MembraneOf = std::
+      conditional_t<dim == 2, front::Front<2>, front::TriangulatedSurface>;
+
+    /// Where a microvillus sits on its membrane, as a material point: in 2D
+    /// a fraction of a segment, in 3D barycentric weights in a triangle.
+    struct ArcPoint
+    {
+      unsigned int segment;
+      double       fraction;
+    };
+    template <int dim>
+    using MembranePoint
+      = std::conditional_t<dim == 2, ArcPoint, front::SurfacePoint>;
+
     /**
-     * The microvilli of one cell membrane: N_mv material points at equal
-     * reference arc spacing, each either free (tip at base + l_mv0 n) or
-     * bonded to its anchor on the ligand wall with a bond density N_b. A
-     * cluster forms when the tip comes within l_b0 of the wall, starting at
-     * the equilibrium density of its bond length, and breaks when
-     * n_b = N_b pi r_mv^2 < 1; a broken microvillus may bond again.
-     * Positions in solver units, kinetics in SI.
+     * The microvilli of one cell membrane, each either free (tip at base +
+     * l_mv0 n) or bonded to its anchor on the ligand wall with a bond density
+     * N_b. In 2D: N_mv material points at equal reference arc spacing, each
+     * standing for a row of microvilli `depth spacing` apart (forces per unit
+     * depth). In 3D: N_mv points spread evenly over the membrane
+     * (front::evenly_spread_points()), each one microvillus (forces in
+     * newtons, no depth spacing). A cluster forms when the tip comes within
+     * l_b0 of the wall, starting at the equilibrium density of its bond
+     * length, and breaks when n_b = N_b pi r_mv^2 < 1; a broken microvillus
+     * may bond again. Positions in solver units, kinetics in SI.
      */
     template <int dim>
     class Microvilli
     {
     public:
-      Microvilli(const front::Front<dim> &membrane,
-                 const unsigned int       n_microvilli,
-                 const double             depth_spacing_m,
-                 const BondKinetics      &kinetics,
-                 const LigandWall<dim>   &wall,
-                 const Units             &units);
+      using Membrane = MembraneOf<dim>;
+
+      /// `depth_spacing_m`: 2D only (0: the arc spacing). `load_radius_m`:
+      /// 3D only (0: a point force on the base's triangle).
+      Microvilli(const Membrane        &membrane,
+                 const unsigned int     n_microvilli,
+                 const double           depth_spacing_m,
+                 const BondKinetics    &kinetics,
+                 const LigandWall<dim> &wall,
+                 const Units           &units,
+                 const double           load_radius_m = 0.);
 
       /// Form new clusters where tips reach the wall (at the current
       /// membrane positions).
       void
-      form_bonds(const front::Front<dim> &membrane);
+      form_bonds(const Membrane &membrane);
 
       /// Evolve every cluster over dt (solver units) at the current
       /// membrane positions; break those with fewer than one bond; then form
       /// new ones.
       void
-      advance(const front::Front<dim> &membrane, const double dt);
+      advance(const Membrane &membrane, const double dt);
 
-      /// Add the adhesion forces (per unit depth, solver units) to the
-      /// membrane's marker forces, at the base's two markers.
+      /// Add the adhesion forces (solver units; per unit depth in 2D) to the
+      /// membrane's marker forces, shared by the markers around the base
+      /// with its weights (two in 2D, three in 3D), or in 3D with a load
+      /// radius a by the vertices within a of the base, with weights
+      /// A_v (1 - r^2/a^2)^2 (A_v: a third of the adjacent triangles' area)
+      /// normalized to one.
       void
-      add_forces(const front::Front<dim> &membrane,
-                 dealii::Tensor<1, dim>  *marker_forces) const;
+      add_forces(const Membrane         &membrane,
+                 dealii::Tensor<1, dim> *marker_forces) const;
 
       /// The bonded clusters as springs on the membrane's markers: the
       /// stiffness -d(force)/d(base) of each cluster (per unit depth,
       /// solver units, symmetrized and clipped to positive semidefinite),
-      /// for the semi-implicit force (front/semi_implicit_membrane.h).
+      /// for the semi-implicit force (front/semi_implicit_membrane.h). 2D.
       void
-      add_springs(const front::Front<dim>              &membrane,
+      add_springs(const Membrane                       &membrane,
                   std::vector<front::PointSpring<dim>> &springs) const;
 
+      /// The largest eigenvalue of a bonded cluster's stiffness (solver
+      /// units; per unit depth in 2D), 0 without bonds.
+      double
+      stiffest(const Membrane &membrane) const;
+
       MicrovilliSummary
-      summary(const front::Front<dim> &membrane) const;
+      summary(const Membrane &membrane) const;
+
+      /// Number of microvilli.
+      unsigned int
+      size() const
+      {
+        return microvilli.size();
+      }
 
       /// Read or write the state of every microvillus and the counts
       /// (checkpoints: cellfront/core/archive.h).
@@ -135,29 +191,43 @@ namespace cellfront
            n_trailing_ruptures,
            n_formed,
            first_rupture_trailing,
-           depth_spacing);
+           force_unit);
       }
 
     private:
       struct Microvillus
       {
-        unsigned int segment;
-        double       fraction;
-        bool         bonded  = false;
-        double       anchor  = 0.; ///< wall coordinate of the anchor [m]
-        double       density = 0.; ///< N_b [1/m^2]
+        MembranePoint<dim> site;
+        bool               bonded = false;
+        dealii::Point<dim> anchor;       ///< on the wall [m]
+        double             density = 0.; ///< N_b [1/m^2]
 
         template <class Archive>
         void
         serialize(Archive &ar)
         {
-          ar(segment, fraction, bonded, anchor, density);
+          if constexpr (dim == 2)
+            ar(site.segment, site.fraction);
+          else
+            ar(site.triangle,
+               site.weights[0],
+               site.weights[1],
+               site.weights[2]);
+          ar(bonded, anchor, density);
         }
       };
 
       /// The base of a microvillus on the membrane, in metres.
       dealii::Point<dim>
-      base(const front::Front<dim> &membrane, const Microvillus &m) const;
+      base(const Membrane &membrane, const Microvillus &m) const;
+      /// The membrane's outward unit normal at a microvillus.
+      dealii::Tensor<1, dim>
+      outward_normal(const Membrane &membrane, const Microvillus &m) const;
+      /// The stiffness -d(force)/d(base) of a bonded cluster at base b [m]
+      /// (solver units), symmetrized, negative eigenvalues clipped.
+      dealii::Tensor<2, dim>
+      cluster_stiffness(const dealii::Point<dim> &b,
+                        const Microvillus        &m) const;
       /// Bond length of a bonded microvillus at its current base.
       double
       bond_length(const dealii::Point<dim> &base_m, const Microvillus &m) const;
@@ -180,7 +250,11 @@ namespace cellfront
       unsigned int             n_ruptures = 0, n_trailing_ruptures = 0;
       unsigned int             n_formed               = 0;
       bool                     first_rupture_trailing = false;
-      double                   depth_spacing; ///< [m]
+      /// Newtons per solver force: in 2D per unit depth, i.e. times the
+      /// depth spacing.
+      double force_unit;
+      /// 3D: the load radius in solver units (0: point forces).
+      double load_radius = 0.;
     };
   } // namespace adhesion
 } // namespace cellfront

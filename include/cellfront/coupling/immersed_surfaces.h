@@ -15,6 +15,12 @@
 
 namespace cellfront
 {
+  namespace adhesion
+  {
+    template <int dim>
+    class CellAdhesion;
+  }
+
   namespace coupling
   {
     /**
@@ -46,10 +52,12 @@ namespace cellfront
       void
       begin_step(const VectorType &velocity);
 
-      /// Stage "forces": the elastic forces at the current vertices, once
-      /// per state of the vertices; accumulates their work on the fluid.
+      /// Stage "forces": the elastic forces at the current vertices, and the
+      /// bond forces of `adhesion` (if not null), once per state of the
+      /// vertices and bonds; accumulates the elastic forces' work on the
+      /// fluid.
       void
-      update_forces();
+      update_forces(const adhesion::CellAdhesion<3> *adhesion = nullptr);
 
       /// Spread the forces onto a momentum right-hand side (not
       /// compressed).
@@ -72,11 +80,17 @@ namespace cellfront
       {
         return front::all_vertices(cell_list);
       }
-      /// The vertex forces of update_forces().
+      /// The vertex forces of update_forces(): elastic plus bonds.
       const std::vector<dealii::Tensor<1, 3>> &
       forces() const
       {
         return vertex_forces;
+      }
+      /// Of them, the bonds' (zero without adhesion).
+      const std::vector<dealii::Tensor<1, 3>> &
+      adhesion_forces() const
+      {
+        return bond_forces;
       }
 
       /// What a retried step goes back to.
@@ -132,6 +146,7 @@ namespace cellfront
       std::vector<dealii::Point<3>>     markers_n;
       std::vector<dealii::Tensor<1, 3>> velocity_n;
       std::vector<dealii::Tensor<1, 3>> vertex_forces;
+      std::vector<dealii::Tensor<1, 3>> bond_forces;
 
       std::vector<dealii::Point<3>>     work_markers;
       std::vector<dealii::Tensor<1, 3>> work_forces;
@@ -139,6 +154,7 @@ namespace cellfront
       double                            largest_drift   = 0.;
       unsigned long                     markers_version = 0;
       long                              forces_markers  = -1;
+      long                              forces_bonds    = -1;
     };
   } // namespace coupling
 } // namespace cellfront

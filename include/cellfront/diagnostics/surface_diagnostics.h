@@ -15,6 +15,11 @@ namespace cellfront
 {
   class Units;
 
+  namespace adhesion
+  {
+    struct MicrovilliSummary;
+  }
+
   namespace diagnostics
   {
     /// What the diagnostics measure of one 3D membrane (solver units).
@@ -41,8 +46,10 @@ namespace cellfront
     /**
      * The 3D cells' diagnostics: the time series cells.csv (volume and its
      * change, area change, centroid, D12, theta and the semi-axes, the
-     * shear-plane profile's D, one row per cell and step) and the membranes as
-     * ParaView files (membrane-NNNN.vtp with the vertex forces, membranes.pvd).
+     * shear-plane profile's D, one row per cell and step; with adhesion the
+     * bonds, the edges and footprint of the bonded microvilli and the contact
+     * area) and the membranes as ParaView files (membrane-NNNN.vtp with the
+     * vertex forces, membranes.pvd).
      * Lengths in um in physical mode. Rank 0 writes; a failed write stops every
      * rank.
      */
@@ -51,11 +58,15 @@ namespace cellfront
     public:
       SurfaceDiagnostics(const std::string &directory,
                          const Units       &units,
-                         const MPI_Comm     comm);
+                         const MPI_Comm     comm,
+                         const bool         with_adhesion);
 
+      /// `adhesion`: one summary per cell, or empty without adhesion.
       void
-      write_time_series(const double                           time,
-                        const std::vector<front::SurfaceCell> &cells);
+      write_time_series(
+        const double                                    time,
+        const std::vector<front::SurfaceCell>          &cells,
+        const std::vector<adhesion::MicrovilliSummary> &adhesion);
 
       /// The membranes at output `index`; `last_good` writes
       /// membrane-last-good.vtp instead (not in the .pvd).
@@ -64,6 +75,7 @@ namespace cellfront
                      const double                             time,
                      const std::vector<front::SurfaceCell>   &cells,
                      const std::vector<dealii::Tensor<1, 3>> &forces,
+                     const std::vector<dealii::Tensor<1, 3>> &bond_forces,
                      const bool                               last_good);
 
       /// The measures of the last write_time_series().
@@ -79,6 +91,7 @@ namespace cellfront
       const MPI_Comm                              comm;
       const bool                                  root;
       std::ofstream                               csv;
+      const bool                                  with_adhesion;
       std::vector<SurfaceMeasures>                last_measures;
       std::vector<std::pair<double, std::string>> pvd_records;
     };
