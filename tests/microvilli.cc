@@ -15,7 +15,7 @@
 #include <cmath>
 #include <vector>
 
-#include "table1_units.h"
+#include "adhesion_test_tools.h"
 #include "tests.h"
 
 using namespace cellfront;
@@ -176,32 +176,20 @@ main()
                                    *floor,
                                    units);
     const double            dt_s = 1e-6, v = 0.2e-3; // [s], [m/s]
-    const double            dt   = dt_s / units.time_scale;
-    double                  N    = kinetics.equilibrium(p.bond_length);
-    unsigned int            bare = 0, coupled = 0;
-    for (unsigned int step = 1; step <= 5000 && (!bare || !coupled); ++step)
-      {
-        const double lx = 0.6e-6 + v * step * dt_s;
-        if (!bare)
-          {
-            kinetics.advance(N,
-                             kinetics.bond_length(lx, kinetics.bonds(N)),
-                             dt_s);
-            if (kinetics.bonds(N) < 1.)
-              bare = step;
-          }
-        if (!coupled)
-          {
-            membrane.set_positions(
-              moved(reference,
-                    Point<2>(),
-                    0.,
-                    Tensor<1, 2>({0., lx * 1e6 / R - rest_height})));
-            lifted.advance(membrane, dt);
-            if (lifted.summary(membrane).bonded == 0)
-              coupled = step;
-          }
-      }
+    const double            dt = dt_s / units.time_scale;
+    const auto [bare, coupled] = cellfront_tests::lift_rupture_steps(
+      kinetics,
+      v,
+      dt_s,
+      [&](const double lx) {
+        membrane.set_positions(
+          moved(reference,
+                Point<2>(),
+                0.,
+                Tensor<1, 2>({0., lx * 1e6 / R - rest_height})));
+        lifted.advance(membrane, dt);
+        return lifted.summary(membrane).bonded == 0;
+      });
     std::cout << "lift: all clusters broken after " << coupled
               << " steps, bare kinetics " << bare
               << " steps (l_x - 0.6 um = " << sci(v * bare * dt_s * 1e9, 2)

@@ -17,7 +17,7 @@
 #include <cmath>
 #include <vector>
 
-#include "table1_units.h"
+#include "adhesion_test_tools.h"
 #include "tests.h"
 
 using namespace cellfront;
@@ -179,28 +179,16 @@ main()
   {
     adhesion::Microvilli<3> lifted(membrane, n_mv, 0., kinetics, *floor, units);
     const double            dt_s = 1e-6, v = 0.2e-3; // [s], [m/s]
-    double                  N    = kinetics.equilibrium(p.bond_length);
-    unsigned int            bare = 0, coupled = 0;
-    for (unsigned int step = 1; step <= 5000 && (!bare || !coupled); ++step)
-      {
-        const double lx = 0.6e-6 + v * step * dt_s;
-        if (!bare)
-          {
-            kinetics.advance(N,
-                             kinetics.bond_length(lx, kinetics.bonds(N)),
-                             dt_s);
-            if (kinetics.bonds(N) < 1.)
-              bare = step;
-          }
-        if (!coupled)
-          {
-            membrane.set_positions(
-              shifted(reference, Tensor<1, 3>({0., lx / m - rest_height, 0.})));
-            lifted.advance(membrane, dt_s / units.time_scale);
-            if (lifted.summary(membrane).bonded == 0)
-              coupled = step;
-          }
-      }
+    const auto [bare, coupled] = cellfront_tests::lift_rupture_steps(
+      kinetics,
+      v,
+      dt_s,
+      [&](const double lx) {
+        membrane.set_positions(
+          shifted(reference, Tensor<1, 3>({0., lx / m - rest_height, 0.})));
+        lifted.advance(membrane, dt_s / units.time_scale);
+        return lifted.summary(membrane).bonded == 0;
+      });
     std::cout << "lift: all clusters broken after " << coupled
               << " steps, bare kinetics " << bare << " steps" << std::endl;
     ok &= check("lift: rupture at the bare kinetics' step", coupled == bare);
