@@ -613,6 +613,8 @@ namespace cellfront
       const SimulationControl &control = scene.control;
       const Units             &units   = scene.units;
       const unsigned int       done    = clock.steps();
+      // The bonds after the step, for the time series and detachment.
+      const auto bonds = bond_summaries();
       if constexpr (with_cells<dim>)
         if (fronts)
           {
@@ -620,7 +622,7 @@ namespace cellfront
             cell_diagnostics->write_time_series(solver->time(),
                                                 fronts->cells(),
                                                 fronts->tensions(),
-                                                bond_summaries());
+                                                bonds);
             deformation_history.push_back(cell_diagnostics->last()[0].D);
           }
       if constexpr (with_surfaces<dim>)
@@ -630,18 +632,17 @@ namespace cellfront
             surfaces->update_forces(adhesion.get());
             surface_diagnostics->write_time_series(solver->time(),
                                                    surfaces->cells(),
-                                                   bond_summaries());
+                                                   bonds);
             deformation_history.push_back(surface_diagnostics->last()[0].D);
           }
       if (adhesion)
         {
-          const auto a = bond_summaries();
-          detachment.update(solver->time(), a);
+          detachment.update(solver->time(), bonds);
           if constexpr (with_surfaces<dim>)
             if (detachment.detached()
                 && detachment.detachment_time() == solver->time())
               {
-                bonds_at_detachment = a;
+                bonds_at_detachment = bonds;
                 deformation_at_detachment.clear();
                 inclination_at_detachment.clear();
                 for (const auto &m : surface_diagnostics->last())
