@@ -8,16 +8,13 @@
 #include <cellfront/coupling/indicator.h>
 #include <cellfront/front/initial_shapes.h>
 
-#include <deal.II/base/mpi.h>
-#include <deal.II/base/quadrature_lib.h>
-
 #include <deal.II/grid/grid_generator.h>
 
 #include <deal.II/distributed/tria.h>
 
-#include <deal.II/fe/fe_q.h>
-#include <deal.II/fe/fe_values.h>
+#include <limits>
 
+#include "indicator_test_tools.h"
 #include "tests.h"
 
 using namespace dealii;
@@ -30,13 +27,9 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const MPI_Comm                   comm = MPI_COMM_WORLD;
-  const bool root  = Utilities::MPI::this_mpi_process(comm) == 0;
-  bool       ok    = true;
-  const auto check = [&](const std::string &what, const bool passed) {
-    if (root)
-      cellfront_tests::check(what, passed);
-    ok = ok && passed;
-  };
+  cellfront_tests::ParallelChecks  check(comm);
+  const bool                       root = check.root;
+
 
   std::vector<front::Cell<2>> cells;
   cells.push_back(front::Cell<2>{
@@ -64,44 +57,26 @@ main(int argc, char **argv)
           const auto indicator = coupling::create_indicator<2>(name, setup);
           indicator->update(cells);
 
-          const QGauss<2>     quadrature(4);
-          FE_Q<2>             fe(1);
-          FEValues<2>         fe_values(fe,
-                                quadrature,
-                                update_quadrature_points | update_JxW_values);
-          std::vector<double> I, In, again, again_n;
-          double              integral = 0;
-          for (const auto &cell : tria.active_cell_iterators())
-            if (cell->is_locally_owned())
-              {
-                fe_values.reinit(cell);
-                const auto &x = fe_values.get_quadrature_points();
-                indicator->values(cell, x, I, In);
-                // The second call is served from the cache.
-                indicator->values(cell, x, again, again_n);
-                for (unsigned int q = 0; q < quadrature.size(); ++q)
-                  {
-                    integral += I[q] * fe_values.JxW(q);
-                    largest_mismatch
-                      = std::max(largest_mismatch, std::abs(again[q] - I[q]));
-                    if (name != "poisson")
-                      {
-                        // Independently: H(-d) point by point.
-                        const double d
-                          = cells[0].membrane.signed_distance(x[q]);
-                        const double e = setup.support_radius;
-                        double       H = d < 0 ? 1. : 0.;
-                        if (name == "smoothed distance")
-                          H = -d <= -e ? 0. :
-                              -d >= e  ? 1. :
-                                         0.5
-                                          * (1. - d / e
-                                             + std::sin(-M_PI * d / e) / M_PI);
-                        largest_mismatch
-                          = std::max(largest_mismatch, std::abs(H - I[q]));
-                      }
-                  }
-              }
+          // Independently: H(-d) point by point (not for poisson).
+          const auto expected = [&](const Point<2> &x) {
+            if (name == "poisson")
+              return std::numeric_limits<double>::quiet_NaN();
+            const double d = cells[0].membrane.signed_distance(x);
+            const double e = setup.support_radius;
+            if (name == "sharp distance")
+              return d < 0 ? 1. : 0.;
+            return -d <= -e ?
+                     0. :
+                   -d >= e ?
+                     1. :
+                     0.5 * (1. - d / e + std::sin(-M_PI * d / e) / M_PI);
+          };
+          auto [integral, mismatch]
+            = cellfront_tests::integrate_indicator(tria,
+                                                   *indicator,
+                                                   4,
+                                                   expected);
+          largest_mismatch   = std::max(largest_mismatch, mismatch);
           integral           = Utilities::MPI::sum(integral, comm);
           largest_mismatch   = Utilities::MPI::max(largest_mismatch, comm);
           const double error = std::abs(integral - area);
@@ -137,5 +112,5 @@ main(int argc, char **argv)
               + " (1e-14)",
             largest_mismatch < 1e-14);
     }
-  return ok ? 0 : 1;
+  return check.ok ? 0 : 1;
 }

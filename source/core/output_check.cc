@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 
 namespace cellfront
 {
@@ -29,6 +30,37 @@ namespace cellfront
                 ExcMessage(problem
                            + "; the run stops (the files written before are "
                              "complete)."));
+  }
+
+
+
+  void
+  reopen_for_append(const MPI_Comm           comm,
+                    const bool               root,
+                    const std::string       &file,
+                    const unsigned long long bytes,
+                    std::ofstream           &stream)
+  {
+    std::string failure;
+    if (root)
+      {
+        std::error_code error;
+        if (!std::filesystem::exists(file)
+            || std::filesystem::file_size(file, error) < bytes)
+          failure = "resuming needs " + file
+                    + " as the run had written it up to the checkpoint (at "
+                      "least "
+                    + std::to_string(bytes) + " bytes)";
+        else
+          {
+            std::filesystem::resize_file(file, bytes);
+            stream.open(file, std::ios::out | std::ios::app | std::ios::ate);
+            if (!stream)
+              failure = "cannot append to " + file;
+          }
+      }
+    failure = Utilities::MPI::broadcast(comm, failure, 0);
+    AssertThrow(failure.empty(), ExcMessage(failure + "."));
   }
 
 

@@ -50,11 +50,32 @@ namespace cellfront
 
     template <int dim>
     void
-    DistanceIndicator<dim>::update(const std::vector<front::Cell<dim>> &c)
+    DistanceIndicator<dim>::update(const Cells &cells)
     {
-      cells = &c;
       cache.clear();
-      grids.clear();
+      membranes.clear();
+      nuclei.clear();
+      // Bins of about the smoothing width (or two segments or edges, if
+      // wider): a point near the front then looks at a few bins.
+      for (const auto &c : cells)
+        if constexpr (dim == 2)
+          {
+            const auto grid = [this](const front::Front<2> &f) {
+              const double segment
+                = std::sqrt(f.reference_area() * M_PI) * 2. / f.n_markers();
+              return std::make_unique<Grid>(f.positions(),
+                                            std::max(eps, 2. * segment));
+            };
+            membranes.push_back(grid(c.membrane));
+            nuclei.push_back(c.nucleus ? grid(*c.nucleus) : nullptr);
+          }
+        else
+          {
+            membranes.push_back(std::make_unique<Grid>(
+              c.membrane,
+              std::max(eps, 2. * c.membrane.longest_edge())));
+            nuclei.push_back(nullptr);
+          }
     }
 
 
@@ -66,7 +87,6 @@ namespace cellfront
                                    std::vector<double>           &cytoplasm,
                                    std::vector<double>           &nucleus) const
     {
-      Assert(cells, ExcMessage("DistanceIndicator::update() was not called."));
       if (cache.empty())
         cache.resize(triangulation.n_active_cells());
       CachedCell &entry = cache[cell->active_cell_index()];
@@ -90,30 +110,11 @@ namespace cellfront
     {
       cytoplasm.assign(points.size(), 0.);
       nucleus.assign(points.size(), 0.);
-      if (grids.empty())
-        {
-          // Bins of about the smoothing width (or two segments, if wider):
-          // a point near the front then looks at a few bins.
-          const auto grid = [this](const front::Front<dim> &f) {
-            const double segment
-              = std::sqrt(f.reference_area() * M_PI) * 2. / f.n_markers();
-            return std::make_unique<front::SegmentGrid>(f.positions(),
-                                                        std::max(eps,
-                                                                 2. * segment));
-          };
-          for (const auto &c : *cells)
-            grids.push_back({grid(c.membrane),
-                             c.nucleus ? grid(*c.nucleus) : nullptr,
-                             c.membrane.bounding_box(),
-                             c.nucleus ? c.nucleus->bounding_box() :
-                                         std::pair<Point<dim>, Point<dim>>()});
-        }
       const Point<dim> centre   = cell->center();
       const double     half_box = 0.5 * cell->diameter();
-      const auto       add = [&](const std::pair<Point<dim>, Point<dim>> &box,
-                           const front::SegmentGrid                &grid,
-                           std::vector<double>                     &values) {
+      const auto add = [&](const Grid &grid, std::vector<double> &values) {
         // Skip cells whose box misses the front's box widened by eps.
+        const auto box = grid.bounding_box();
         for (unsigned int d = 0; d < dim; ++d)
           if (centre[d] + half_box < box.first[d] - eps
               || centre[d] - half_box > box.second[d] + eps)
@@ -131,15 +132,15 @@ namespace cellfront
             1.,
             values[q] + heaviside(-grid.signed_distance(points[q], eps), eps));
       };
-      for (unsigned int i = 0; i < cells->size(); ++i)
+      for (unsigned int i = 0; i < membranes.size(); ++i)
         {
-          const auto &c = (*cells)[i];
-          add(grids[i].membrane_box, *grids[i].membrane, cytoplasm);
-          if (c.nucleus)
-            add(grids[i].nucleus_box, *grids[i].nucleus, nucleus);
+          add(*membranes[i], cytoplasm);
+          if (nuclei[i])
+            add(*nuclei[i], nucleus);
         }
     }
 
     template class DistanceIndicator<2>;
+    template class DistanceIndicator<3>;
   } // namespace coupling
 } // namespace cellfront

@@ -26,8 +26,14 @@ namespace cellfront
       if (name == "sharp distance")
         return std::make_unique<DistanceIndicator<dim>>(*setup.triangulation,
                                                         0.);
-      if (name == "poisson")
-        return std::make_unique<PoissonIndicator<dim>>(setup);
+      if constexpr (dim == 2)
+        if (name == "poisson")
+          return std::make_unique<PoissonIndicator<dim>>(setup);
+      AssertThrow(name != "poisson",
+                  dealii::ExcMessage(
+                    "front coupling/indicator = poisson is 2D only; with "
+                    "dimension = 3 it must be smoothed distance or sharp "
+                    "distance."));
       AssertThrow(false,
                   dealii::ExcMessage("front coupling/indicator: unknown '"
                                      + name + "'; the choices are "
@@ -37,5 +43,7 @@ namespace cellfront
 
     template std::unique_ptr<Indicator<2>>
     create_indicator(const std::string &, const IndicatorSetup<2> &);
+    template std::unique_ptr<Indicator<3>>
+    create_indicator(const std::string &, const IndicatorSetup<3> &);
   } // namespace coupling
 } // namespace cellfront

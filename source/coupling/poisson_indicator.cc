@@ -151,7 +151,7 @@ namespace cellfront
 
     template <int dim>
     void
-    PoissonIndicator<dim>::update(const std::vector<front::Cell<dim>> &cells)
+    PoissonIndicator<dim>::update(const Cells &cells)
     {
       if (!space_valid)
         setup_space();

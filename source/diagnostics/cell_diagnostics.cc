@@ -367,19 +367,9 @@ namespace cellfront
     void
     CellDiagnostics<dim>::resume(const unsigned int next_output)
     {
+      reopen_for_append(comm, root, directory + "cells.csv", csv_bytes, csv);
       if (!root)
         return;
-      const std::string csv_name = directory + "cells.csv";
-      AssertThrow(std::filesystem::exists(csv_name)
-                    && std::filesystem::file_size(csv_name) >= csv_bytes,
-                  ExcMessage("resuming needs " + csv_name
-                             + " as the run had "
-                               "written it up to the checkpoint (at least "
-                             + std::to_string(csv_bytes) + " bytes)."));
-      // The rows after the checkpoint are written again.
-      std::filesystem::resize_file(csv_name, csv_bytes);
-      csv.open(csv_name, std::ios::out | std::ios::app | std::ios::ate);
-      AssertThrow(csv, ExcMessage("cannot append to " + csv_name + "."));
 
       const std::string h5_name = directory + "fronts.h5";
       if (std::filesystem::exists(h5_name))

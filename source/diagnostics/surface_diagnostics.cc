@@ -92,28 +92,7 @@ namespace cellfront
     void
     SurfaceDiagnostics::resume()
     {
-      const std::string file = directory + "cells.csv";
-      std::string       failure;
-      if (root)
-        {
-          std::error_code error;
-          if (!std::filesystem::exists(file)
-              || std::filesystem::file_size(file, error) < csv_bytes)
-            failure = "resuming needs " + file
-                      + " as the run had written it up to the checkpoint (at "
-                        "least "
-                      + std::to_string(csv_bytes) + " bytes)";
-          else
-            {
-              // The rows after the checkpoint are written again.
-              std::filesystem::resize_file(file, csv_bytes);
-              csv.open(file, std::ios::out | std::ios::app | std::ios::ate);
-              if (!csv)
-                failure = "cannot append to " + file;
-            }
-        }
-      failure = Utilities::MPI::broadcast(comm, failure, 0);
-      AssertThrow(failure.empty(), ExcMessage(failure + "."));
+      reopen_for_append(comm, root, directory + "cells.csv", csv_bytes, csv);
     }
 
 

@@ -22,9 +22,10 @@ namespace cellfront
             lo[d] = std::min(lo[d], p[d]);
             hi[d] = std::max(hi[d], p[d]);
           }
-      origin = lo;
-      nx     = 1 + static_cast<int>((hi[0] - lo[0]) / h);
-      ny     = 1 + static_cast<int>((hi[1] - lo[1]) / h);
+      origin  = lo;
+      highest = hi;
+      nx      = 1 + static_cast<int>((hi[0] - lo[0]) / h);
+      ny      = 1 + static_cast<int>((hi[1] - lo[1]) / h);
       bins.resize(static_cast<std::size_t>(nx) * ny);
       rows.resize(ny);
       const unsigned int n = x.size();

@@ -54,6 +54,22 @@ namespace cellfront
           }
         return m;
       }
+
+      /// The shortest and the longest edge.
+      std::pair<double, double>
+      edge_lengths(const std::vector<Point<3>>                      &x,
+                   const std::vector<TriangulatedSurface::Triangle> &triangles)
+      {
+        std::pair<double, double> range{std::numeric_limits<double>::max(), 0.};
+        for (const auto &t : triangles)
+          for (unsigned int i = 0; i < 3; ++i)
+            {
+              const double l = x[t[i]].distance(x[t[(i + 1) % 3]]);
+              range.first    = std::min(range.first, l);
+              range.second   = std::max(range.second, l);
+            }
+        return range;
+      }
     } // namespace
 
 
@@ -125,11 +141,15 @@ namespace cellfront
     double
     TriangulatedSurface::longest_edge() const
     {
-      double l = 0;
-      for (const auto &t : triangles)
-        for (unsigned int i = 0; i < 3; ++i)
-          l = std::max(l, vertices[t[i]].distance(vertices[t[(i + 1) % 3]]));
-      return l;
+      return edge_lengths(vertices, triangles).second;
+    }
+
+
+
+    double
+    TriangulatedSurface::shortest_edge() const
+    {
+      return edge_lengths(vertices, triangles).first;
     }
 
 

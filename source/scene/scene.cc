@@ -44,7 +44,7 @@ namespace cellfront
     template <int dim>
     constexpr bool with_cells = (dim == 2);
     /// Cells in 3D: triangulated membranes (coupling::ImmersedSurfaces)
-    /// with adhesion, without nucleus or indicator yet (equal fluids).
+    /// with adhesion and indicators, without nucleus yet.
     template <int dim>
     constexpr bool with_surfaces = (dim == 3);
 
@@ -222,6 +222,39 @@ namespace cellfront
             scene.mesh.height(units) * units.length_scale * 1e-6,
             units);
       };
+      // rho and mu see the cells through an indicator; with equal fluids
+      // none is built or evaluated.
+      const auto attach_material =
+        [&](const double                                        support_radius,
+            const std::shared_ptr<const coupling::DeltaKernel> &kernel,
+            const double                                        kernel_width) {
+          const auto &cells = scene.cell_population;
+          scene.material.set_cells(
+            [this](const typename Triangulation<dim>::active_cell_iterator &c,
+                   const std::vector<Point<dim>> &points,
+                   std::vector<double>           &cytoplasm,
+                   std::vector<double>           &nucleus) {
+              indicator->values(c, points, cytoplasm, nucleus);
+            },
+            cells.cytoplasm_density,
+            cells.cytoplasm_viscosity,
+            cells.has_nucleus() ? cells.nucleus_density :
+                                  cells.cytoplasm_density,
+            cells.has_nucleus() ? cells.nucleus_viscosity :
+                                  cells.cytoplasm_viscosity);
+          if (scene.material.constant())
+            return;
+          coupling::IndicatorSetup<dim> setup;
+          setup.triangulation     = &triangulation;
+          setup.support_radius    = support_radius;
+          setup.kernel            = kernel;
+          setup.kernel_width      = kernel_width;
+          setup.quadrature_points = scene.coupling_parameters.quadrature_points;
+          setup.periodic_in_x     = scene.boundary_conditions.periodic_in_x();
+          indicator               = coupling::create_indicator<dim>(
+            scene.coupling_parameters.indicator,
+            setup);
+        };
       if constexpr (with_cells<dim>)
         if (!scene.cell_population.empty())
           {
@@ -238,34 +271,9 @@ namespace cellfront
                 0.5 * (cells.cytoplasm_viscosity + cells.nucleus_viscosity)
                   / mu0));
             make_adhesion(fronts->cells());
-            scene.material.set_cells(
-              [this](const typename Triangulation<dim>::active_cell_iterator &c,
-                     const std::vector<Point<dim>> &points,
-                     std::vector<double>           &cytoplasm,
-                     std::vector<double>           &nucleus) {
-                indicator->values(c, points, cytoplasm, nucleus);
-              },
-              cells.cytoplasm_density,
-              cells.cytoplasm_viscosity,
-              cells.has_nucleus() ? cells.nucleus_density :
-                                    cells.cytoplasm_density,
-              cells.has_nucleus() ? cells.nucleus_viscosity :
-                                    cells.cytoplasm_viscosity);
-            // Equal fluids: no indicator is built or evaluated.
-            if (!scene.material.constant())
-              {
-                coupling::IndicatorSetup<dim> setup;
-                setup.triangulation  = &triangulation;
-                setup.support_radius = fronts->support_radius();
-                setup.kernel         = fronts->kernel();
-                setup.kernel_width   = fronts->kernel_width();
-                setup.quadrature_points
-                  = scene.coupling_parameters.quadrature_points;
-                setup.periodic_in_x = scene.boundary_conditions.periodic_in_x();
-                indicator           = coupling::create_indicator<dim>(
-                  scene.coupling_parameters.indicator,
-                  setup);
-              }
+            attach_material(fronts->support_radius(),
+                            fronts->kernel(),
+                            fronts->kernel_width());
             solver->set_force_callback(
               [this](
                 const AffineConstraints<double> &constraints,
@@ -292,6 +300,7 @@ namespace cellfront
                 surfaces->spread_forces(constraints, rhs);
               });
             make_adhesion(surfaces->cells());
+            attach_material(surfaces->support_radius(), nullptr, 0.);
             make_band(surfaces->support_radius());
             if (band)
               band->fit(triangulation, surfaces->cells());
@@ -402,6 +411,8 @@ namespace cellfront
           {
             TimerOutput::Scope scope(timer, "fronts");
             surfaces->begin_step(solver->velocity());
+            if (indicator)
+              indicator->update(surfaces->cells());
             surfaces->update_forces(adhesion.get());
           }
       // Flow: velocity, pressure, correction.
@@ -550,32 +561,36 @@ namespace cellfront
       if constexpr (with_surfaces<dim>)
         if (surfaces)
           {
-            // As in 2D, with the stiffest triangle's d tau / d lambda
-            // (equal fluids: mu = mu0 = 1).
+            // As in 2D, with the stiffest triangle's d tau / d lambda. The
+            // constants were measured with equal fluids (mu = mu0 = 1): a
+            // more viscous cytoplasm damps more and keeps mu0, a less
+            // viscous one takes the membrane's mean viscosity, as in 2D.
+            const double mu
+              = std::min(1.,
+                         0.5
+                           * (1.
+                              + scene.cell_population.cytoplasm_viscosity
+                                  / scene.material.reference_viscosity()));
             const double stiffest = front::stiffest_triangle(surfaces->cells());
             if (stiffest > 0)
-              bound(control.membrane_stability * h / stiffest, "membrane");
+              bound(control.membrane_stability * mu * h / stiffest, "membrane");
             // A bond is a point spring on the membrane: its force spreads
-            // over a kernel of width ~h, so dt <= c_b mu0 h / k_max, the 2D
+            // over a kernel of width ~h, so dt <= c_b mu h / k_max, the 2D
             // bound with the depth spacing replaced by h.
             if (adhesion && control.bond_stability > 0)
               {
                 const double k = adhesion->stiffest_bond(surfaces->cells());
                 if (k > 0)
-                  bound(control.bond_stability * h / k, "bonds");
+                  bound(control.bond_stability * mu * h / k, "bonds");
               }
-            // Explicit bending: dt <= c mu0 h l^2 / kappa, l the shortest
+            // Explicit bending: dt <= c mu h l^2 / kappa, l the shortest
             // edge now (doc/detachment_3d.md, "Bending in 3D").
             if (control.bending_stability > 0)
               for (const auto &c : surfaces->cells())
                 if (c.bending)
                   {
-                    const auto &x = c.membrane.positions();
-                    double      l = std::numeric_limits<double>::max();
-                    for (const auto &t : c.membrane.connectivity())
-                      for (unsigned int i = 0; i < 3; ++i)
-                        l = std::min(l, x[t[i]].distance(x[t[(i + 1) % 3]]));
-                    bound(control.bending_stability * h * l * l
+                    const double l = c.membrane.shortest_edge();
+                    bound(control.bending_stability * mu * h * l * l
                             / c.bending->rigidity(),
                           "bending");
                   }

@@ -264,8 +264,8 @@ namespace cellfront
                                    + error_message(e)));
           }
 
-      // Cells in 3D: triangulated membranes in fluids of equal properties,
-      // with or without bonds; what they do not have is refused here.
+      // Cells in 3D: triangulated membranes, with or without bonds and
+      // cytoplasm of its own; what they do not have is refused here.
       AssertThrow(dim == 3 || adhesion_parameters.load_radius_um == 0.,
                   ExcMessage("adhesion/microvillus load radius is 3D only; in "
                              "2D it must be 0."));
@@ -286,14 +286,17 @@ namespace cellfront
                         || !coupling_parameters.semi_implicit_bonds,
                       ExcMessage("front coupling/semi-implicit bonds is 2D "
                                  "only; with dimension = 3 it must be false."));
-          AssertThrow(
-            c.cytoplasm_density
-                == material.constant_density() * units.density_scale
-              && c.cytoplasm_viscosity
-                   == material.constant_viscosity() * units.viscosity_scale,
-            ExcMessage("cells/cytoplasm density and viscosity with dimension "
-                       "= 3: 3D cells need the plasma's (material/density and "
-                       "viscosity) for now (no indicator in 3D yet)."));
+          AssertThrow(coupling_parameters.indicator != "poisson"
+                        || (c.cytoplasm_density
+                              == material.constant_density()
+                                   * units.density_scale
+                            && c.cytoplasm_viscosity
+                                 == material.constant_viscosity()
+                                      * units.viscosity_scale),
+                      ExcMessage("front coupling/indicator = poisson is 2D "
+                                 "only; with dimension = 3 and cells whose "
+                                 "cytoplasm differs from the plasma it must "
+                                 "be smoothed distance or sharp distance."));
           AssertThrow(coupling_parameters.membrane_force
                         == coupling::CouplingParameters::explicit_force,
                       ExcMessage("front coupling/membrane force = "

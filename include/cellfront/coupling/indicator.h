@@ -2,6 +2,7 @@
 
 #include <cellfront/coupling/delta_kernel.h>
 #include <cellfront/front/cell_population.h>
+#include <cellfront/front/surface_cell.h>
 
 #include <deal.II/base/point.h>
 
@@ -9,6 +10,7 @@
 
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace cellfront
@@ -19,7 +21,9 @@ namespace cellfront
      * How the material fields see the cells: indicator functions of the
      * cytoplasm and of the nucleus (1 inside, 0 outside) at points of the
      * flow's mesh. One implementation per file, chosen by name
-     * (front coupling/indicator) through create_indicator().
+     * (front coupling/indicator) through create_indicator(). The cells are
+     * those of the dimension: polylines in 2D, triangulated membranes in 3D
+     * (which have no nucleus yet).
      */
     template <int dim>
     class Indicator
@@ -27,13 +31,16 @@ namespace cellfront
     public:
       using CellIterator =
         typename dealii::Triangulation<dim>::active_cell_iterator;
+      using Cells = std::conditional_t<dim == 2,
+                                       std::vector<front::Cell<2>>,
+                                       std::vector<front::SurfaceCell>>;
 
       virtual ~Indicator() = default;
 
       /// The fronts moved: prepare the values for this position of the
       /// fronts. Collective.
       virtual void
-      update(const std::vector<front::Cell<dim>> &cells)
+      update(const Cells &cells)
         = 0;
 
       /// I_cytoplasm and I_nucleus at points of one locally owned mesh cell,

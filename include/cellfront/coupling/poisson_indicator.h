@@ -29,12 +29,13 @@ namespace cellfront
     {
     public:
       using typename Indicator<dim>::CellIterator;
+      using typename Indicator<dim>::Cells;
 
       explicit PoissonIndicator(const IndicatorSetup<dim> &setup);
       ~PoissonIndicator() override;
 
       void
-      update(const std::vector<front::Cell<dim>> &cells) override;
+      update(const Cells &cells) override;
 
       void
       values(const CellIterator                    &cell,

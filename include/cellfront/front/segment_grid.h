@@ -2,6 +2,7 @@
 
 #include <deal.II/base/point.h>
 
+#include <utility>
 #include <vector>
 
 namespace cellfront
@@ -33,10 +34,17 @@ namespace cellfront
       double
       signed_distance(const dealii::Point<2> &p, const double reach) const;
 
+      /// The polygon's bounding box (lowest and highest corner).
+      std::pair<dealii::Point<2>, dealii::Point<2>>
+      bounding_box() const
+      {
+        return {origin, highest};
+      }
+
     private:
       std::vector<dealii::Point<2>> x;
       double                        h;
-      dealii::Point<2>              origin;
+      dealii::Point<2>              origin, highest;
       int                           nx, ny;
       /// Segments whose bounding box overlaps bin (i, j), at i + nx j.
       std::vector<std::vector<unsigned int>> bins;

@@ -75,6 +75,10 @@ namespace cellfront
       double
       longest_edge() const;
 
+      /// Shortest edge (the explicit bending force's time-step bound).
+      double
+      shortest_edge() const;
+
       /// Unit vertex normals: the normalized sum of the area normals of the
       /// vertex's triangles.
       std::vector<dealii::Tensor<1, 3>>

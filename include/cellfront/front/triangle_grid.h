@@ -1,0 +1,74 @@
+#pragma once
+
+#include <cellfront/front/triangulated_surface.h>
+
+#include <deal.II/base/point.h>
+
+#include <utility>
+#include <vector>
+
+namespace cellfront
+{
+  namespace front
+  {
+    /**
+     * The triangles of a closed surface sorted into a uniform grid of cubic
+     * bins, for signed distances that cost O(1) per point instead of
+     * O(triangles): the 3D counterpart of SegmentGrid.
+     * - The sign (inside or not) by the crossing number of the ray from the
+     *   point along +x, counted over the triangles whose (y, z) range
+     *   overlaps the point's pencil of bins (a superset of those the ray can
+     *   cross). The test is watertight: each edge function is computed from
+     *   its two vertices in one fixed order, whichever triangle asks, and a
+     *   ray through an edge or a vertex is decided as if the point were
+     *   moved by (0, delta, delta^2) (simulation of simplicity), so such a
+     *   ray is counted in exactly one of the triangles that meet there.
+     * - The distance exactly when it is at most `reach`, from the triangles
+     *   of the bins within `reach` of the point; beyond it, only that it is
+     *   larger.
+     * Build it anew when the vertices move.
+     */
+    class TriangleGrid
+    {
+    public:
+      TriangleGrid(const TriangulatedSurface &surface, const double bin_size);
+
+      /// The signed distance of p (negative inside), exact when its
+      /// magnitude is at most `reach`; otherwise a value of the right sign
+      /// whose magnitude exceeds `reach`.
+      double
+      signed_distance(const dealii::Point<3> &p, const double reach) const;
+
+      /// Whether p lies inside the surface (the crossing test alone).
+      bool
+      inside(const dealii::Point<3> &p) const;
+
+      /// The surface's bounding box (lowest and highest corner).
+      std::pair<dealii::Point<3>, dealii::Point<3>>
+      bounding_box() const
+      {
+        return {lowest, highest};
+      }
+
+    private:
+      std::vector<dealii::Point<3>>              x;
+      std::vector<TriangulatedSurface::Triangle> triangles;
+      /// Each triangle's centroid and the radius of the sphere about it
+      /// that holds the triangle: most candidates are rejected with one
+      /// distance to it.
+      std::vector<dealii::Point<3>> centroids;
+      std::vector<double>           radii;
+      double                        h;
+      dealii::Point<3>              lowest, highest;
+      int                           n[3];
+      /// Triangles whose bounding box overlaps bin (i, j, k), at
+      /// i + n0 (j + n1 k).
+      std::vector<std::vector<unsigned int>> bins;
+      /// Triangles whose (y, z) range overlaps pencil (j, k), at j + n1 k.
+      std::vector<std::vector<unsigned int>> pencils;
+
+      int
+      bin(const unsigned int direction, const double coordinate) const;
+    };
+  } // namespace front
+} // namespace cellfront

@@ -1,0 +1,214 @@
+#include <cellfront/front/triangle_grid.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace cellfront
+{
+  namespace front
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      /**
+       * Which side of the projected edge a -> b (vertex indices ia, ib) the
+       * projected point p lies on, in the (y, z) plane: +1 left, -1 right,
+       * 0 only for an edge that projects to a point. Computed from the
+       * vertex with the lower index, so the two triangles of an edge get
+       * exactly opposite answers; exact zeros are decided for the point
+       * moved by (delta, delta^2) in (y, z).
+       */
+      int
+      side(const Point<3>    &p,
+           const Point<3>    &a,
+           const Point<3>    &b,
+           const unsigned int ia,
+           const unsigned int ib)
+      {
+        const bool      swap = ib < ia;
+        const Point<3> &u = swap ? b : a, &v = swap ? a : b;
+        const double    dy = v[1] - u[1], dz = v[2] - u[2];
+        const double    e = dy * (p[2] - u[2]) - dz * (p[1] - u[1]);
+        int             s = (e > 0) - (e < 0);
+        if (s == 0)
+          s = (-dz > 0) - (-dz < 0);
+        if (s == 0)
+          s = (dy > 0) - (dy < 0);
+        return swap ? -s : s;
+      }
+
+      /// The edge function of a -> b at p in (y, z), unsigned order as
+      /// given (for the barycentric weights only).
+      double
+      edge(const Point<3> &p, const Point<3> &a, const Point<3> &b)
+      {
+        return (b[1] - a[1]) * (p[2] - a[2]) - (b[2] - a[2]) * (p[1] - a[1]);
+      }
+
+      /// The closest point to p on the triangle a, b, c (Ericson, Real-Time
+      /// Collision Detection, 5.1.5: by the Voronoi region of p).
+      Point<3>
+      closest_point(const Point<3> &p,
+                    const Point<3> &a,
+                    const Point<3> &b,
+                    const Point<3> &c)
+      {
+        const Tensor<1, 3> ab = b - a, ac = c - a, ap = p - a;
+        const double       d1 = ab * ap, d2 = ac * ap;
+        if (d1 <= 0 && d2 <= 0)
+          return a;
+        const Tensor<1, 3> bp = p - b;
+        const double       d3 = ab * bp, d4 = ac * bp;
+        if (d3 >= 0 && d4 <= d3)
+          return b;
+        const double vc = d1 * d4 - d3 * d2;
+        if (vc <= 0 && d1 >= 0 && d3 <= 0)
+          return a + d1 / (d1 - d3) * ab;
+        const Tensor<1, 3> cp = p - c;
+        const double       d5 = ab * cp, d6 = ac * cp;
+        if (d6 >= 0 && d5 <= d6)
+          return c;
+        const double vb = d5 * d2 - d1 * d6;
+        if (vb <= 0 && d2 >= 0 && d6 <= 0)
+          return a + d2 / (d2 - d6) * ac;
+        const double va = d3 * d6 - d5 * d4;
+        if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+          return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+        const double denominator = 1. / (va + vb + vc);
+        return a + (vb * denominator) * ab + (vc * denominator) * ac;
+      }
+    } // namespace
+
+
+
+    TriangleGrid::TriangleGrid(const TriangulatedSurface &surface,
+                               const double               bin_size)
+      : x(surface.positions())
+      , triangles(surface.connectivity())
+      , h(bin_size)
+      , lowest(x[0])
+      , highest(x[0])
+    {
+      for (const auto &p : x)
+        for (unsigned int d = 0; d < 3; ++d)
+          {
+            lowest[d]  = std::min(lowest[d], p[d]);
+            highest[d] = std::max(highest[d], p[d]);
+          }
+      for (unsigned int d = 0; d < 3; ++d)
+        n[d] = 1 + static_cast<int>((highest[d] - lowest[d]) / h);
+      bins.resize(static_cast<std::size_t>(n[0]) * n[1] * n[2]);
+      pencils.resize(static_cast<std::size_t>(n[1]) * n[2]);
+      centroids.resize(triangles.size());
+      radii.resize(triangles.size());
+      for (unsigned int t = 0; t < triangles.size(); ++t)
+        {
+          const auto &v = triangles[t];
+          centroids[t]  = Point<3>((x[v[0]] + x[v[1]] + x[v[2]]) / 3.);
+          for (const unsigned int i : v)
+            radii[t] = std::max(radii[t], centroids[t].distance(x[i]));
+          int lo[3], hi[3];
+          for (unsigned int d = 0; d < 3; ++d)
+            {
+              double a = x[triangles[t][0]][d], b = a;
+              for (const unsigned int v : triangles[t])
+                {
+                  a = std::min(a, x[v][d]);
+                  b = std::max(b, x[v][d]);
+                }
+              lo[d] = bin(d, a);
+              hi[d] = bin(d, b);
+            }
+          for (int k = lo[2]; k <= hi[2]; ++k)
+            for (int j = lo[1]; j <= hi[1]; ++j)
+              {
+                pencils[j + n[1] * k].push_back(t);
+                for (int i = lo[0]; i <= hi[0]; ++i)
+                  bins[i + n[0] * (j + n[1] * k)].push_back(t);
+              }
+        }
+    }
+
+
+
+    int
+    TriangleGrid::bin(const unsigned int direction,
+                      const double       coordinate) const
+    {
+      return std::clamp(static_cast<int>(
+                          std::floor((coordinate - lowest[direction]) / h)),
+                        0,
+                        n[direction] - 1);
+    }
+
+
+
+    bool
+    TriangleGrid::inside(const Point<3> &p) const
+    {
+      for (unsigned int d = 0; d < 3; ++d)
+        if (p[d] < lowest[d] || p[d] > highest[d])
+          return false;
+      bool inside = false;
+      for (const unsigned int t : pencils[bin(1, p[1]) + n[1] * bin(2, p[2])])
+        {
+          const auto     &v = triangles[t];
+          const Point<3> &a = x[v[0]], &b = x[v[1]], &c = x[v[2]];
+          const int       s = side(p, a, b, v[0], v[1]);
+          if (s == 0 || side(p, b, c, v[1], v[2]) != s
+              || side(p, c, a, v[2], v[0]) != s)
+            continue;
+          // Where the ray's line meets the triangle's plane.
+          const double wa = edge(p, b, c), wb = edge(p, c, a),
+                       wc = edge(p, a, b), sum = wa + wb + wc;
+          if (sum == 0.)
+            continue;
+          const double x_hit = (wa * a[0] + wb * b[0] + wc * c[0]) / sum;
+          if (x_hit > p[0])
+            inside = !inside;
+        }
+      return inside;
+    }
+
+
+
+    double
+    TriangleGrid::signed_distance(const Point<3> &p, const double reach) const
+    {
+      double min_distance = std::numeric_limits<double>::max();
+      bool   near         = true;
+      for (unsigned int d = 0; d < 3; ++d)
+        near = near && p[d] + reach >= lowest[d] && p[d] - reach <= highest[d];
+      if (near)
+        {
+          int lo[3], hi[3];
+          for (unsigned int d = 0; d < 3; ++d)
+            {
+              lo[d] = bin(d, p[d] - reach);
+              hi[d] = bin(d, p[d] + reach);
+            }
+          for (int k = lo[2]; k <= hi[2]; ++k)
+            for (int j = lo[1]; j <= hi[1]; ++j)
+              for (int i = lo[0]; i <= hi[0]; ++i)
+                for (const unsigned int t : bins[i + n[0] * (j + n[1] * k)])
+                  {
+                    // Only triangles that may come closer than both the
+                    // closest so far and the reach.
+                    const double bound
+                      = std::min(min_distance, reach) + radii[t];
+                    if (p.distance_square(centroids[t]) > bound * bound)
+                      continue;
+                    const auto &v = triangles[t];
+                    min_distance  = std::min(
+                      min_distance,
+                      p.distance(closest_point(p, x[v[0]], x[v[1]], x[v[2]])));
+                  }
+        }
+      if (!(min_distance <= reach))
+        min_distance = std::max(min_distance, 2. * reach + 1e-300);
+      return inside(p) ? -min_distance : min_distance;
+    }
+  } // namespace front
+} // namespace cellfront

@@ -1,0 +1,124 @@
+// Indicator functions of a 3D membrane (an icosphere of radius R = 1 and
+// 2562 vertices) on a distributed mesh, for the distance indicators of the
+// factory, with the smoothing width eps = h as in a scene (Q2, kernel width
+// factor 1: h_e = h / 2, support 2 h_e):
+// - smoothed distance: int I dV exceeds the enclosed volume V by exactly
+//   int g(s) s ds * int 2H dA, g(s) = H_eps(-s) - [s < 0] being odd (the
+//   constant and s^2 terms of the parallel surfaces' area vanish), i.e. by
+//   8 pi R (1/6 - 1/pi^2) eps^2 for a sphere, a relative excess of
+//   6 (1/6 - 1/pi^2) (eps / R)^2 = 0.392 (eps / R)^2. The measured excess
+//   must be that to 1% (quadrature, and the polyhedron for the sphere;
+//   measured 0.02-0.2%) on the two finer meshes, so it converges as h^2
+//   with the right constant;
+// - sharp distance: int I dV within 0.1% of V on every mesh. This is the
+//   quadrature error of a jump over the cut cells, of either sign (3e-4,
+//   1e-4, 5e-4 at h = R/2, R/4, R/8), which does not converge
+//   monotonically; the point-by-point check below is what tests the sign;
+// - the per-cell cache and the shortcut for cells far from the membrane
+//   must reproduce H(-d) evaluated point by point (with a grid of its own).
+#include <cellfront/coupling/indicator.h>
+#include <cellfront/front/surface_cell.h>
+#include <cellfront/front/triangle_grid.h>
+
+#include <deal.II/grid/grid_generator.h>
+
+#include <deal.II/distributed/tria.h>
+
+#include "indicator_test_tools.h"
+#include "tests.h"
+
+using namespace dealii;
+using namespace cellfront;
+
+using cellfront_tests::sci;
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const MPI_Comm                   comm = MPI_COMM_WORLD;
+  cellfront_tests::ParallelChecks  check(comm);
+  const bool                       root = check.root;
+
+
+  std::vector<front::SurfaceCell> cells;
+  cells.push_back(front::make_surface_cell(
+    front::icosphere(Point<3>(2.03, 1.96, 2.01), 1., 4),
+    nullptr));
+  const double volume = cells[0].membrane.volume();
+  const double radius = std::cbrt(3. * volume / (4. * M_PI));
+  if (root)
+    std::cout << "membrane: " << cells[0].membrane.n_vertices()
+              << " vertices, volume " << sci(volume, 4)
+              << ", equivalent radius " << sci(radius, 4) << std::endl;
+  const double excess_constant = 6. * (1. / 6. - 1. / (M_PI * M_PI));
+
+  for (const std::string name : {"smoothed distance", "sharp distance"})
+    {
+      double largest_mismatch = 0, largest_error = 0;
+      for (unsigned int level = 3; level <= 5; ++level)
+        {
+          parallel::distributed::Triangulation<3> tria(comm);
+          GridGenerator::hyper_cube(tria, 0, 4, /*colorize=*/true);
+          tria.refine_global(level);
+          const double                h = 4. / std::pow(2., level);
+          coupling::IndicatorSetup<3> setup;
+          setup.triangulation  = &tria;
+          setup.kernel_width   = h / 2;
+          setup.support_radius = h;
+          const auto indicator = coupling::create_indicator<3>(name, setup);
+          indicator->update(cells);
+          const double              eps = name == "smoothed distance" ? h : 0.;
+          const front::TriangleGrid grid(cells[0].membrane, 0.1);
+
+          // Independently: H(-d) point by point.
+          const auto expected = [&](const Point<3> &x) {
+            const double d = grid.signed_distance(x, eps);
+            if (eps > 0 && std::abs(d) < eps)
+              return 0.5 * (1. - d / eps - std::sin(M_PI * d / eps) / M_PI);
+            return d < 0 ? 1. : 0.;
+          };
+          auto [integral, mismatch]
+            = cellfront_tests::integrate_indicator(tria,
+                                                   *indicator,
+                                                   3,
+                                                   expected,
+                                                   /*no_nucleus=*/true);
+          largest_mismatch   = std::max(largest_mismatch, mismatch);
+          integral           = Utilities::MPI::sum(integral, comm);
+          largest_mismatch   = Utilities::MPI::max(largest_mismatch, comm);
+          const double error = std::abs(integral - volume) / volume;
+          if (name == "smoothed distance")
+            {
+              const double expected
+                = excess_constant * (eps / radius) * (eps / radius);
+              const double ratio = (integral - volume) / volume / expected;
+              if (root)
+                std::cout << name << " h = " << h << ": (int I - V) / V = "
+                          << sci((integral - volume) / volume, 3)
+                          << ", over 0.392 (eps / R)^2: " << sci(ratio, 3)
+                          << std::endl;
+              if (level >= 4)
+                check(name + " h = " + sci(h, 2)
+                        + ": excess = 0.392 (eps / R)^2 to 1%",
+                      std::abs(ratio - 1.) < 0.01);
+            }
+          else
+            {
+              if (root)
+                std::cout << name << " h = " << h
+                          << ": |int I - V| / V = " << sci(error, 2)
+                          << std::endl;
+              largest_error = std::max(largest_error, error);
+            }
+        }
+      if (name == "sharp distance")
+        check(name + ": |int I - V| / V < 1e-3 on every mesh",
+              largest_error < 1e-3);
+      check(name
+              + ": cached values equal the first evaluation and H(-d) "
+                "point by point (1e-14), no nucleus",
+            largest_mismatch < 1e-14);
+    }
+  return check.ok ? 0 : 1;
+}
