@@ -26,9 +26,7 @@ namespace cellfront
     {
     public:
       /// The cells of a scene: Cell<2> with polyline fronts, or SurfaceCell.
-      using Cells = std::conditional_t<dim == 2,
-                                       std::vector<front::Cell<2>>,
-                                       std::vector<front::SurfaceCell>>;
+      using Cells = front::CellsOf<dim>;
 
       CellAdhesion(const Cells              &cells,
                    const AdhesionParameters &parameters,

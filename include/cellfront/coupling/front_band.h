@@ -6,7 +6,6 @@
 #include <deal.II/distributed/tria.h>
 
 #include <functional>
-#include <type_traits>
 #include <vector>
 
 namespace cellfront
@@ -26,9 +25,7 @@ namespace cellfront
     class FrontBand
     {
     public:
-      using Fronts = std::conditional_t<dim == 2,
-                                        std::vector<front::Cell<2>>,
-                                        std::vector<front::SurfaceCell>>;
+      using Fronts = front::CellsOf<dim>;
 
       /// `width`: half-width of the band around a front (solver units);
       /// `margin`: the part of it beyond the kernel's support.

@@ -10,7 +10,6 @@
 
 #include <memory>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 namespace cellfront
@@ -31,9 +30,7 @@ namespace cellfront
     public:
       using CellIterator =
         typename dealii::Triangulation<dim>::active_cell_iterator;
-      using Cells = std::conditional_t<dim == 2,
-                                       std::vector<front::Cell<2>>,
-                                       std::vector<front::SurfaceCell>>;
+      using Cells = front::CellsOf<dim>;
 
       virtual ~Indicator() = default;
 

@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace cellfront
@@ -35,6 +36,12 @@ namespace cellfront
       MembraneMechanics         membrane_mechanics;
       MembraneMechanics         nucleus_mechanics;
     };
+
+    /// The cells of a scene of dimension dim: polyline cells in 2D,
+    /// triangulated membranes in 3D.
+    template <int dim>
+    using CellsOf = std::
+      conditional_t<dim == 2, std::vector<Cell<2>>, std::vector<SurfaceCell>>;
 
     /// Call visit(front, mechanics) for every front of the cells, in the
     /// order all marker vectors use: membrane, then nucleus, cell by cell.
