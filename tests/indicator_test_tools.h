@@ -6,11 +6,14 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
 
+#include <deal.II/grid/grid_generator.h>
+
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,13 +43,33 @@ namespace cellfront_tests
     bool       ok = true;
   };
 
+  /// The indicator `name` on the cube [0, 4]^dim refined `level` times, set
+  /// up as a scene would (Q2, kernel width factor 1: kernel width h / 2,
+  /// support h).
+  template <int dim>
+  std::unique_ptr<cellfront::coupling::Indicator<dim>>
+  cube_indicator(dealii::Triangulation<dim> &tria,
+                 const unsigned int          level,
+                 const std::string          &name)
+  {
+    dealii::GridGenerator::hyper_cube(tria, 0, 4, /*colorize=*/true);
+    tria.refine_global(level);
+    const double                             h = 4. / std::pow(2., level);
+    cellfront::coupling::IndicatorSetup<dim> setup;
+    setup.triangulation  = &tria;
+    setup.kernel_width   = h / 2;
+    setup.support_radius = h;
+    return cellfront::coupling::create_indicator<dim>(name, setup);
+  }
+
   /**
    * Over the locally owned cells, with `n_points` Gauss points per
    * direction: int I_cytoplasm dx, and the largest difference between a
    * second call of values() (served from the cache) and the first, between
    * I_cytoplasm and expected(x) where that is a number (not NaN), and of
-   * I_nucleus from 0 when `no_nucleus`. Local to this rank: sum and max
-   * over the ranks.
+   * I_nucleus from 0 when `no_nucleus`. With `of_nucleus`, the same of
+   * I_nucleus instead of I_cytoplasm. Local to this rank: sum and max over
+   * the ranks.
    */
   template <int dim, typename Expected>
   std::pair<double, double>
@@ -54,7 +77,8 @@ namespace cellfront_tests
                       const cellfront::coupling::Indicator<dim> &indicator,
                       const unsigned int                         n_points,
                       const Expected                             expected,
-                      const bool no_nucleus = false)
+                      const bool no_nucleus = false,
+                      const bool of_nucleus = false)
   {
     const dealii::QGauss<dim> quadrature(n_points);
     const dealii::FE_Q<dim>   fe(1);
@@ -71,6 +95,11 @@ namespace cellfront_tests
           const auto &x = fe_values.get_quadrature_points();
           indicator.values(cell, x, I, In);
           indicator.values(cell, x, again, again_n);
+          if (of_nucleus)
+            {
+              std::swap(I, In);
+              std::swap(again, again_n);
+            }
           for (unsigned int q = 0; q < quadrature.size(); ++q)
             {
               result.first += I[q] * fe_values.JxW(q);

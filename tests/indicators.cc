@@ -46,15 +46,10 @@ main(int argc, char **argv)
       for (unsigned int level = 3; level <= 6; ++level)
         {
           parallel::distributed::Triangulation<2> tria(comm);
-          GridGenerator::hyper_cube(tria, 0, 4, /*colorize=*/true);
-          tria.refine_global(level);
-          const double hc = 4. / std::pow(2., level);
+          const double                            hc = 4. / std::pow(2., level);
           // Q2 velocity with kernel width factor 1: h_e = h / 2, support 2 h_e.
-          coupling::IndicatorSetup<2> setup;
-          setup.triangulation  = &tria;
-          setup.kernel_width   = hc / 2;
-          setup.support_radius = hc;
-          const auto indicator = coupling::create_indicator<2>(name, setup);
+          const auto indicator
+            = cellfront_tests::cube_indicator(tria, level, name);
           indicator->update(cells);
 
           // Independently: H(-d) point by point (not for poisson).
@@ -62,7 +57,7 @@ main(int argc, char **argv)
             if (name == "poisson")
               return std::numeric_limits<double>::quiet_NaN();
             const double d = cells[0].membrane.signed_distance(x);
-            const double e = setup.support_radius;
+            const double e = hc;
             if (name == "sharp distance")
               return d < 0 ? 1. : 0.;
             return -d <= -e ?

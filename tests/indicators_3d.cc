@@ -15,7 +15,11 @@
 //   1e-4, 5e-4 at h = R/2, R/4, R/8), which does not converge
 //   monotonically; the point-by-point check below is what tests the sign;
 // - the per-cell cache and the shortcut for cells far from the membrane
-//   must reproduce H(-d) evaluated point by point (with a grid of its own).
+//   must reproduce H(-d) evaluated point by point (with a grid of its own);
+// - with a concentric nucleus holding 44% of the volume (as cells/nucleus
+//   makes it), I_nucleus has the same excess over the nucleus's volume with
+//   its own radius (to 1%, h = R/4 and R/8; measured 0.0-0.1%), and
+//   I_cytoplasm stays the membrane's.
 #include <cellfront/coupling/indicator.h>
 #include <cellfront/front/surface_cell.h>
 #include <cellfront/front/triangle_grid.h>
@@ -31,6 +35,7 @@ using namespace dealii;
 using namespace cellfront;
 
 using cellfront_tests::sci;
+
 
 int
 main(int argc, char **argv)
@@ -59,14 +64,9 @@ main(int argc, char **argv)
       for (unsigned int level = 3; level <= 5; ++level)
         {
           parallel::distributed::Triangulation<3> tria(comm);
-          GridGenerator::hyper_cube(tria, 0, 4, /*colorize=*/true);
-          tria.refine_global(level);
-          const double                h = 4. / std::pow(2., level);
-          coupling::IndicatorSetup<3> setup;
-          setup.triangulation  = &tria;
-          setup.kernel_width   = h / 2;
-          setup.support_radius = h;
-          const auto indicator = coupling::create_indicator<3>(name, setup);
+          const double                            h = 4. / std::pow(2., level);
+          const auto                              indicator
+            = cellfront_tests::cube_indicator(tria, level, name);
           indicator->update(cells);
           const double              eps = name == "smoothed distance" ? h : 0.;
           const front::TriangleGrid grid(cells[0].membrane, 0.1);
@@ -120,5 +120,79 @@ main(int argc, char **argv)
                 "point by point (1e-14), no nucleus",
             largest_mismatch < 1e-14);
     }
+
+  // A nucleus: a concentric icosphere holding 44% of the volume (as
+  // cells/nucleus makes it), of radius r_n = 0.76 R. Its indicator is the
+  // smoothed one of its own surface, with the same excess 0.392 (eps /
+  // r_n)^2 of its volume (the identity above holds for any sphere with eps
+  // < r_n), and the cytoplasm's indicator stays that of the membrane.
+  {
+    auto        &cell     = cells[0];
+    const double fraction = 0.44;
+    cell.nucleus          = front::make_elastic_surface(
+      front::icosphere(cell.membrane.centroid(),
+                       std::cbrt(3. * fraction * volume / (4. * M_PI)),
+                       4),
+      nullptr);
+    const double nucleus_volume = cell.nucleus->membrane.volume();
+    const double r_n            = std::cbrt(3. * nucleus_volume / (4. * M_PI));
+    const front::TriangleGrid nucleus_grid(cell.nucleus->membrane, 0.1);
+    const front::TriangleGrid membrane_grid(cell.membrane, 0.1);
+    double                    largest_mismatch = 0;
+    for (unsigned int level = 4; level <= 5; ++level)
+      {
+        parallel::distributed::Triangulation<3> tria(comm);
+        const double                            h = 4. / std::pow(2., level);
+        const auto                              indicator
+          = cellfront_tests::cube_indicator(tria, level, "smoothed distance");
+        indicator->update(cells);
+        const double eps      = h;
+        const auto   expected = [eps](const front::TriangleGrid &grid) {
+          return [&grid, eps](const Point<3> &x) {
+            const double d = grid.signed_distance(x, eps);
+            if (std::abs(d) < eps)
+              return 0.5 * (1. - d / eps - std::sin(M_PI * d / eps) / M_PI);
+            return d < 0 ? 1. : 0.;
+          };
+        };
+        auto [nucleus_integral, nucleus_mismatch]
+          = cellfront_tests::integrate_indicator(tria,
+                                                 *indicator,
+                                                 3,
+                                                 expected(nucleus_grid),
+                                                 false,
+                                                 /*of_nucleus=*/true);
+        auto [integral, mismatch]
+          = cellfront_tests::integrate_indicator(tria,
+                                                 *indicator,
+                                                 3,
+                                                 expected(membrane_grid));
+        largest_mismatch
+          = std::max({largest_mismatch,
+                      Utilities::MPI::max(nucleus_mismatch, comm),
+                      Utilities::MPI::max(mismatch, comm)});
+        nucleus_integral   = Utilities::MPI::sum(nucleus_integral, comm);
+        integral           = Utilities::MPI::sum(integral, comm);
+        const double ratio = (nucleus_integral - nucleus_volume)
+                             / nucleus_volume
+                             / (excess_constant * (eps / r_n) * (eps / r_n));
+        const double membrane_ratio
+          = (integral - volume) / volume
+            / (excess_constant * (eps / radius) * (eps / radius));
+        if (root)
+          std::cout << "nucleus (r_n = " << sci(r_n, 4) << ") h = " << h
+                    << ": (int I_n - V_n) / V_n over 0.392 (eps / r_n)^2: "
+                    << sci(ratio, 3) << "; the membrane's over 0.392 (eps / "
+                    << "R)^2: " << sci(membrane_ratio, 3) << std::endl;
+        check("nucleus h = " + sci(h, 2)
+                + ": excess = 0.392 (eps / r_n)^2 to 1%, the membrane's "
+                  "0.392 (eps / R)^2 to 1%",
+              std::abs(ratio - 1.) < 0.01
+                && std::abs(membrane_ratio - 1.) < 0.01);
+      }
+    check("nucleus: I_n and I_c equal H(-d) of their own surfaces point by "
+          "point (1e-14)",
+          largest_mismatch < 1e-14);
+  }
   return check.ok ? 0 : 1;
 }

@@ -58,7 +58,11 @@ namespace cellfront
                 offset += cells[i].nucleus->n_markers();
             }
           else
-            offset += cells[i].membrane.n_vertices();
+            {
+              offset += cells[i].membrane.n_vertices();
+              if (cells[i].nucleus)
+                offset += cells[i].nucleus->membrane.n_vertices();
+            }
         }
     }
 

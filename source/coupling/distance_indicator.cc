@@ -55,6 +55,7 @@ namespace cellfront
       cache.clear();
       membranes.clear();
       nuclei.clear();
+      updated = true;
       // Bins of about the smoothing width (or two segments or edges, if
       // wider): a point near the front then looks at a few bins.
       for (const auto &c : cells)
@@ -71,10 +72,13 @@ namespace cellfront
           }
         else
           {
-            membranes.push_back(std::make_unique<Grid>(
-              c.membrane,
-              std::max(eps, 2. * c.membrane.longest_edge())));
-            nuclei.push_back(nullptr);
+            const auto grid = [this](const front::TriangulatedSurface &s) {
+              return std::make_unique<Grid>(s,
+                                            std::max(eps,
+                                                     2. * s.longest_edge()));
+            };
+            membranes.push_back(grid(c.membrane));
+            nuclei.push_back(c.nucleus ? grid(c.nucleus->membrane) : nullptr);
           }
     }
 
@@ -87,6 +91,7 @@ namespace cellfront
                                    std::vector<double>           &cytoplasm,
                                    std::vector<double>           &nucleus) const
     {
+      Assert(updated, ExcMessage("update() was not called before values()."));
       if (cache.empty())
         cache.resize(triangulation.n_active_cells());
       CachedCell &entry = cache[cell->active_cell_index()];

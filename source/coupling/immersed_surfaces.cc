@@ -42,12 +42,11 @@ namespace cellfront
     ImmersedSurfaces::set_all_markers(const std::vector<Point<3>> &x)
     {
       auto next = x.begin();
-      for (auto &c : cell_list)
-        {
-          const unsigned int n = c.membrane.n_vertices();
-          c.membrane.set_positions(std::vector<Point<3>>(next, next + n));
-          next += n;
-        }
+      front::for_each_surface(cell_list, [&next](front::ElasticSurface &s) {
+        const unsigned int n = s.membrane.n_vertices();
+        s.membrane.set_positions(std::vector<Point<3>>(next, next + n));
+        next += n;
+      });
       ++markers_version;
     }
 
@@ -132,10 +131,24 @@ namespace cellfront
                                    "non-finite."));
         }
       set_all_markers(x);
+      // Every surface with its name in messages: "the membrane of cell i"
+      // or "the nucleus of cell i".
+      std::vector<front::ElasticSurface *> surfaces;
+      std::vector<std::string>             names;
+      for (unsigned int i = 0; i < cell_list.size(); ++i)
+        {
+          surfaces.push_back(&cell_list[i]);
+          names.push_back("the membrane of cell " + std::to_string(i));
+          if (cell_list[i].nucleus)
+            {
+              surfaces.push_back(&*cell_list[i].nucleus);
+              names.push_back("the nucleus of cell " + std::to_string(i));
+            }
+        }
       // A triangle folded over when its normal turns against the mean of its
       // vertices' normals.
-      const auto check_folds = [this](const unsigned int i) {
-        const auto &s       = cell_list[i].membrane;
+      const auto check_folds = [&](const unsigned int i) {
+        const auto &s       = surfaces[i]->membrane;
         const auto  normals = s.vertex_normals();
         for (unsigned int t = 0; t < s.n_triangles(); ++t)
           {
@@ -144,37 +157,38 @@ namespace cellfront
               = s.area_normal(t)
                 * (normals[v[0]] + normals[v[1]] + normals[v[2]]);
             AssertThrow(folded > 0,
-                        ExcMessage("the membrane of cell " + std::to_string(i)
-                                   + " folded (triangle " + std::to_string(t)
+                        ExcMessage(names[i] + " folded (triangle "
+                                   + std::to_string(t)
                                    + " turned over): the time step is too "
                                      "large for this stiffness and mesh, or "
                                      "the mesh too coarse for the membrane's "
                                      "creases (doc/detachment_3d.md)."));
           }
       };
-      for (unsigned int i = 0; i < cell_list.size(); ++i)
+      for (unsigned int i = 0; i < surfaces.size(); ++i)
         {
-          const auto &s = cell_list[i].membrane;
           check_folds(i);
-          const double change = s.volume() / cell_list[i].reference_volume - 1.;
-          largest_drift       = std::max(largest_drift, std::abs(change));
+          const double change
+            = surfaces[i]->membrane.volume() / surfaces[i]->reference_volume
+              - 1.;
+          largest_drift = std::max(largest_drift, std::abs(change));
           AssertThrow(std::abs(change) <= parameters.maximum_area_change,
                       ExcMessage(
-                        "the volume of cell " + std::to_string(i)
-                        + " changed by " + std::to_string(100. * change)
+                        "the volume inside " + names[i] + " changed by "
+                        + std::to_string(100. * change)
                         + "%, more than front coupling/maximum area change = "
                         + std::to_string(100. * parameters.maximum_area_change)
                         + "% (in 3D it bounds the volume change)."));
         }
       if (parameters.conserve_area)
         {
-          for (auto &c : cell_list)
-            c.membrane.restore_volume(c.reference_volume);
+          for (auto *s : surfaces)
+            s->membrane.restore_volume(s->reference_volume);
           ++markers_version;
           // The correction moves every vertex a little along its normal: a
           // triangle on the edge of folding can turn over there, and a state
           // that passes must be one a retried step can continue from.
-          for (unsigned int i = 0; i < cell_list.size(); ++i)
+          for (unsigned int i = 0; i < surfaces.size(); ++i)
             check_folds(i);
         }
     }

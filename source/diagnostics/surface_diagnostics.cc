@@ -16,7 +16,7 @@ namespace cellfront
     using namespace dealii;
 
     SurfaceMeasures
-    measure(const front::SurfaceCell &cell)
+    measure(const front::ElasticSurface &cell)
     {
       SurfaceMeasures m;
       m.volume        = cell.membrane.volume();
@@ -37,12 +37,14 @@ namespace cellfront
                                            const Units       &units,
                                            const MPI_Comm     comm,
                                            const bool         with_adhesion,
+                                           const bool         with_nuclei,
                                            const bool         resume)
       : directory(directory + "/")
       , units(units)
       , comm(comm)
       , root(Utilities::MPI::this_mpi_process(comm) == 0)
       , with_adhesion(with_adhesion)
+      , with_nuclei(with_nuclei)
     {
       const std::string file = this->directory + "cells.csv";
       if (resume)
@@ -79,11 +81,18 @@ namespace cellfront
             << L
             << "^2] (membrane within l_mv0 + l_b0 of the wall), "
                "max_bond_force [pN]";
+      if (with_nuclei)
+        csv << ", nucleus_volume_change [-], nucleus_x_c, nucleus_y_c, "
+               "nucleus_z_c ["
+            << L << "], nucleus_D12 [-], nucleus_theta [rad]";
       csv << "\ntime_k,time,cell,volume,volume_change,area_change,x_c,y_c,z_c,"
              "D12,theta,a1,a2,a3,D_profile";
       if (with_adhesion)
         csv << ",bonded_microvilli,bonds,trailing_edge,leading_edge,near_side,"
                "far_side,footprint,contact_area,max_bond_force";
+      if (with_nuclei)
+        csv << ",nucleus_volume_change,nucleus_x_c,nucleus_y_c,nucleus_z_c,"
+               "nucleus_D12,nucleus_theta";
       csv << '\n';
     }
 
@@ -109,6 +118,7 @@ namespace cellfront
       const double t_out
         = units.physical() ? time * units.time_scale * 1e3 : time;
       last_measures.clear();
+      last_nucleus_measures.clear();
       for (unsigned int i = 0; i < cells.size(); ++i)
         {
           const SurfaceMeasures m = measure(cells[i]);
@@ -132,6 +142,16 @@ namespace cellfront
                 csv << ",,,";
               csv << ',' << a.footprint * L * L << ',' << a.contact * L * L
                   << ',' << a.max_force * 1e12;
+            }
+          if (with_nuclei)
+            {
+              Assert(cells[i].nucleus, ExcInternalError());
+              const SurfaceMeasures n = measure(*cells[i].nucleus);
+              last_nucleus_measures.push_back(n);
+              if (root)
+                csv << ',' << n.volume_change << ',' << n.centroid[0] * L << ','
+                    << n.centroid[1] * L << ',' << n.centroid[2] * L << ','
+                    << n.D << ',' << n.theta;
             }
           if (root)
             csv << '\n';
@@ -164,11 +184,10 @@ namespace cellfront
           const double  L = units.length_scale;
           std::ofstream out(directory + name);
           unsigned int  n_points = 0, n_triangles = 0;
-          for (const auto &c : cells)
-            {
-              n_points += c.membrane.n_vertices();
-              n_triangles += c.membrane.n_triangles();
-            }
+          front::for_each_surface(cells, [&](const front::ElasticSurface &c) {
+            n_points += c.membrane.n_vertices();
+            n_triangles += c.membrane.n_triangles();
+          });
           out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" "
                  "version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
               << "<Piece NumberOfPoints=\"" << n_points << "\" NumberOfPolys=\""
@@ -186,19 +205,19 @@ namespace cellfront
           out << "</DataArray>\n</PointData>\n<Points>\n<DataArray "
                  "type=\"Float64\" NumberOfComponents=\"3\" "
                  "format=\"ascii\">\n";
-          for (const auto &c : cells)
+          front::for_each_surface(cells, [&](const front::ElasticSurface &c) {
             for (const auto &x : c.membrane.positions())
               out << x[0] * L << ' ' << x[1] * L << ' ' << x[2] * L << '\n';
+          });
           out << "</DataArray>\n</Points>\n<Polys>\n<DataArray "
                  "type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
           unsigned int offset = 0;
-          for (const auto &c : cells)
-            {
-              for (const auto &t : c.membrane.connectivity())
-                out << t[0] + offset << ' ' << t[1] + offset << ' '
-                    << t[2] + offset << '\n';
-              offset += c.membrane.n_vertices();
-            }
+          front::for_each_surface(cells, [&](const front::ElasticSurface &c) {
+            for (const auto &t : c.membrane.connectivity())
+              out << t[0] + offset << ' ' << t[1] + offset << ' '
+                  << t[2] + offset << '\n';
+            offset += c.membrane.n_vertices();
+          });
           out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
                  "format=\"ascii\">\n";
           for (unsigned int t = 1; t <= n_triangles; ++t)

@@ -82,12 +82,17 @@ namespace cellfront
                     "l_mv0 + l_b0 puts the first bonds at rest length.",
                     this->prm,
                     Patterns::Double(0));
-      add_parameter("nucleus", nucleus, "Give each cell a concentric nucleus.");
-      add_parameter("nucleus area fraction",
-                    nucleus_fraction,
-                    "Area of the nucleus over that of the cell.",
-                    this->prm,
-                    Patterns::Double(0.01, 0.95));
+      add_parameter("nucleus",
+                    nucleus,
+                    "Give each cell a concentric nucleus: in 2D a circle "
+                    "about the membrane's centroid, in 3D a sphere about it "
+                    "with the membrane's surface subdivisions.");
+      add_parameter(
+        "nucleus area fraction",
+        nucleus_fraction,
+        "Area (2D) or volume (3D) of the nucleus over that of the cell.",
+        this->prm,
+        Patterns::Double(0.01, 0.95));
       add_parameter(
         "membrane law",
         membrane_law,
@@ -404,19 +409,27 @@ namespace cellfront
                              + ": in 3D the shapes are sphere and truncated "
                                "sphere, in 2D circle, truncated circle and "
                                "file."));
-      AssertThrow(!nucleus,
-                  ExcMessage("cells/nucleus = true: 3D cells have no nucleus "
-                             "yet; set it to false."));
       AssertThrow(membrane_law != "Hookean",
                   ExcMessage("cells/membrane law = Hookean is a 2D "
                              "(polyline) law; in 3D: neo-Hookean or "
                              "Skalak."));
+      AssertThrow(!nucleus || nucleus_law != "Hookean",
+                  ExcMessage("cells/nucleus membrane law = Hookean is a 2D "
+                             "(polyline) law; in 3D: neo-Hookean or Skalak."));
       const double L = units.length_scale;
-      const double G_s
-        = membrane_stiffness / (units.stress_scale * units.length_scale) / 3.;
-      const auto   law = create_surface_law(membrane_law, G_s, skalak_c);
-      const double kappa
-        = bending_rigidity / (units.stress_scale * units.length_scale * L * L);
+      // In 3D the stiffness is Eh = 3 G_s (the paper's Eq. 12 in the
+      // small-strain limit), and the law's parameter is G_s.
+      const double tension_scale = units.stress_scale * units.length_scale;
+      const auto   law_with = [&](const std::string &law, const double Eh) {
+        return create_surface_law(law, Eh / tension_scale / 3., skalak_c);
+      };
+      const auto   law   = law_with(membrane_law, membrane_stiffness);
+      const double kappa = bending_rigidity / (tension_scale * L * L);
+      const auto   nucleus_law_
+        = law_with(nucleus_law == "same as cell" ? membrane_law : nucleus_law,
+                   nucleus_stiffness > 0 ? nucleus_stiffness :
+                                           membrane_stiffness);
+      const double nucleus_kappa = nucleus_bending / (tension_scale * L * L);
       for (const auto &c : centres)
         {
           AssertThrow(c.size() == 3,
@@ -442,6 +455,19 @@ namespace cellfront
                                                   surface_subdivisions),
                                   law,
                                   kappa));
+            }
+          // A sphere about the membrane's centroid holding `nucleus area
+          // fraction` of its volume, with the membrane's subdivisions: its
+          // triangles are then cbrt(fraction) times the membrane's.
+          if (nucleus)
+            {
+              const auto  &m = cells.back().membrane;
+              const double r
+                = std::cbrt(3. * nucleus_fraction * m.volume() / (4. * M_PI));
+              cells.back().nucleus = make_elastic_surface(
+                icosphere(m.centroid(), r, surface_subdivisions),
+                nucleus_law_,
+                nucleus_kappa);
             }
         }
       return cells;

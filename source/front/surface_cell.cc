@@ -8,24 +8,37 @@ namespace cellfront
   {
     using namespace dealii;
 
+    ElasticSurface
+    make_elastic_surface(TriangulatedSurface               membrane,
+                         std::shared_ptr<const SurfaceLaw> law,
+                         const double                      kappa)
+    {
+      ElasticSurface surface{std::move(membrane),
+                             nullptr,
+                             std::move(law),
+                             nullptr,
+                             0.,
+                             0.};
+      surface.reference
+        = std::make_shared<const SurfaceReference>(surface.membrane);
+      if (kappa > 0)
+        surface.bending
+          = std::make_shared<const SurfaceBending>(surface.membrane, kappa);
+      surface.reference_volume = surface.membrane.volume();
+      surface.reference_area   = surface.membrane.area();
+      return surface;
+    }
+
+
+
     SurfaceCell
     make_surface_cell(TriangulatedSurface               membrane,
                       std::shared_ptr<const SurfaceLaw> law,
                       const double                      kappa)
     {
-      SurfaceCell cell{std::move(membrane),
-                       nullptr,
-                       std::move(law),
-                       nullptr,
-                       0.,
-                       0.};
-      cell.reference = std::make_shared<const SurfaceReference>(cell.membrane);
-      if (kappa > 0)
-        cell.bending
-          = std::make_shared<const SurfaceBending>(cell.membrane, kappa);
-      cell.reference_volume = cell.membrane.volume();
-      cell.reference_area   = cell.membrane.area();
-      return cell;
+      return SurfaceCell{
+        {make_elastic_surface(std::move(membrane), std::move(law), kappa)},
+        std::nullopt};
     }
 
 
@@ -34,10 +47,11 @@ namespace cellfront
     all_vertices(const std::vector<SurfaceCell> &cells)
     {
       std::vector<Point<3>> x;
-      for (const auto &c : cells)
+      for_each_surface(cells, [&x](const ElasticSurface &s) {
         x.insert(x.end(),
-                 c.membrane.positions().begin(),
-                 c.membrane.positions().end());
+                 s.membrane.positions().begin(),
+                 s.membrane.positions().end());
+      });
       return x;
     }
 
@@ -47,14 +61,13 @@ namespace cellfront
     surface_forces(const std::vector<SurfaceCell> &cells)
     {
       std::vector<Tensor<1, 3>> all, one;
-      for (const auto &c : cells)
-        {
-          one.clear();
-          add_surface_elastic_forces(c.membrane, *c.reference, *c.law, one);
-          if (c.bending)
-            c.bending->add_forces(c.membrane, one);
-          all.insert(all.end(), one.begin(), one.end());
-        }
+      for_each_surface(cells, [&](const ElasticSurface &s) {
+        one.clear();
+        add_surface_elastic_forces(s.membrane, *s.reference, *s.law, one);
+        if (s.bending)
+          s.bending->add_forces(s.membrane, one);
+        all.insert(all.end(), one.begin(), one.end());
+      });
       return all;
     }
 
@@ -64,37 +77,35 @@ namespace cellfront
     surface_energy(const std::vector<SurfaceCell> &cells)
     {
       double energy = 0.;
-      for (const auto &c : cells)
-        {
-          energy += surface_elastic_energy(c.membrane, *c.reference, *c.law);
-          if (c.bending)
-            energy += c.bending->energy(c.membrane);
-        }
+      for_each_surface(cells, [&energy](const ElasticSurface &s) {
+        energy += surface_elastic_energy(s.membrane, *s.reference, *s.law);
+        if (s.bending)
+          energy += s.bending->energy(s.membrane);
+      });
       return energy;
     }
 
 
 
     double
-    stiffest_triangle(const std::vector<SurfaceCell> &cells)
+    stiffest_triangle(const ElasticSurface &c)
     {
       double stiffest = 0.;
-      for (const auto &c : cells)
-        for (unsigned int t = 0; t < c.membrane.n_triangles(); ++t)
-          {
-            const auto [l1, l2]
-              = principal_stretches(c.membrane, *c.reference, t);
-            // Central differences of the closed-form tensions: exact to
-            // O(delta^2), and no law needs a second derivative of its own.
-            const double delta = 1e-4;
-            const auto   up1   = c.law->principal_tensions(l1 + delta, l2);
-            const auto   down1 = c.law->principal_tensions(l1 - delta, l2);
-            const auto   up2   = c.law->principal_tensions(l1, l2 + delta);
-            const auto   down2 = c.law->principal_tensions(l1, l2 - delta);
-            stiffest           = std::max({stiffest,
-                                           (up1.first - down1.first) / (2. * delta),
-                                           (up2.second - down2.second) / (2. * delta)});
-          }
+      for (unsigned int t = 0; t < c.membrane.n_triangles(); ++t)
+        {
+          const auto [l1, l2]
+            = principal_stretches(c.membrane, *c.reference, t);
+          // Central differences of the closed-form tensions: exact to
+          // O(delta^2), and no law needs a second derivative of its own.
+          const double delta = 1e-4;
+          const auto   up1   = c.law->principal_tensions(l1 + delta, l2);
+          const auto   down1 = c.law->principal_tensions(l1 - delta, l2);
+          const auto   up2   = c.law->principal_tensions(l1, l2 + delta);
+          const auto   down2 = c.law->principal_tensions(l1, l2 - delta);
+          stiffest           = std::max({stiffest,
+                                         (up1.first - down1.first) / (2. * delta),
+                                         (up2.second - down2.second) / (2. * delta)});
+        }
       return stiffest;
     }
   } // namespace front

@@ -44,7 +44,7 @@ namespace cellfront
     template <int dim>
     constexpr bool with_cells = (dim == 2);
     /// Cells in 3D: triangulated membranes (coupling::ImmersedSurfaces)
-    /// with adhesion and indicators, without nucleus yet.
+    /// with nuclei, adhesion and indicators.
     template <int dim>
     constexpr bool with_surfaces = (dim == 3);
 
@@ -348,6 +348,7 @@ namespace cellfront
                 units,
                 scene.mpi_communicator,
                 adhesion != nullptr,
+                scene.cell_population.has_nucleus(),
                 resuming);
           }
       if (resuming)
@@ -563,17 +564,28 @@ namespace cellfront
           {
             // As in 2D, with the stiffest triangle's d tau / d lambda. The
             // constants were measured with equal fluids (mu = mu0 = 1): a
-            // more viscous cytoplasm damps more and keeps mu0, a less
-            // viscous one takes the membrane's mean viscosity, as in 2D.
-            const double mu
-              = std::min(1.,
-                         0.5
-                           * (1.
-                              + scene.cell_population.cytoplasm_viscosity
-                                  / scene.material.reference_viscosity()));
-            const double stiffest = front::stiffest_triangle(surfaces->cells());
-            if (stiffest > 0)
-              bound(control.membrane_stability * mu * h / stiffest, "membrane");
+            // membrane in more viscous fluid than outside damps more and
+            // keeps the outside viscosity, a less viscous one takes the mean
+            // of the two, as in 2D. A cell's membrane has plasma outside, a
+            // nucleus cytoplasm.
+            const auto  &population = scene.cell_population;
+            const double mu0        = scene.material.reference_viscosity();
+            const double mu1        = population.cytoplasm_viscosity / mu0;
+            const double mu         = std::min(1., 0.5 * (1. + mu1));
+            const double mu_nucleus
+              = std::min(mu1, 0.5 * (mu1 + population.nucleus_viscosity / mu0));
+            for (const auto &c : surfaces->cells())
+              {
+                const double stiffest = front::stiffest_triangle(c);
+                if (stiffest > 0)
+                  bound(control.membrane_stability * mu * h / stiffest,
+                        "membrane");
+                const double nucleus
+                  = c.nucleus ? front::stiffest_triangle(*c.nucleus) : 0.;
+                if (nucleus > 0)
+                  bound(control.membrane_stability * mu_nucleus * h / nucleus,
+                        "membrane");
+              }
             // A bond is a point spring on the membrane: its force spreads
             // over a kernel of width ~h, so dt <= c_b mu h / k_max, the 2D
             // bound with the depth spacing replaced by h.
@@ -585,15 +597,23 @@ namespace cellfront
               }
             // Explicit bending: dt <= c mu h l^2 / kappa, l the shortest
             // edge now (doc/detachment_3d.md, "Bending in 3D").
+            const auto bound_bending
+              = [&](const front::ElasticSurface &s, const double mu_s) {
+                  if (s.bending)
+                    {
+                      const double l = s.membrane.shortest_edge();
+                      bound(control.bending_stability * mu_s * h * l * l
+                              / s.bending->rigidity(),
+                            "bending");
+                    }
+                };
             if (control.bending_stability > 0)
               for (const auto &c : surfaces->cells())
-                if (c.bending)
-                  {
-                    const double l = c.membrane.shortest_edge();
-                    bound(control.bending_stability * mu * h * l * l
-                            / c.bending->rigidity(),
-                          "bending");
-                  }
+                {
+                  bound_bending(c, mu);
+                  if (c.nucleus)
+                    bound_bending(*c.nucleus, mu_nucleus);
+                }
           }
       if (control.maximum_time_step > 0)
         bound(control.maximum_time_step / scene.units.time_scale, "maximum");
@@ -880,6 +900,30 @@ namespace cellfront
                   m[i].theta / M_PI,
                   std::abs(m[i].volume_change) < 1e-9 ? 0. :
                                                         m[i].volume_change);
+                pcout << line;
+              }
+            // The nucleus against its cell: its shape, its volume, and how
+            // far its centroid moved from the cell's (over the cell's
+            // volume radius).
+            const auto &n = surface_diagnostics->last_nuclei();
+            for (unsigned int i = 0; i < n.size(); ++i)
+              {
+                const double r      = std::cbrt(3. * m[i].volume / (4. * M_PI));
+                const double offset = n[i].centroid.distance(m[i].centroid) / r;
+                std::snprintf(line,
+                              sizeof(line),
+                              "nucleus of cell %u: D12 = %.3f, theta/pi = "
+                              "%.3f, volume change = %.1e, centroid offset "
+                              "= %.1e R\n",
+                              i,
+                              n[i].D,
+                              n[i].theta / M_PI,
+                              std::abs(n[i].volume_change) < 1e-9 ?
+                                0. :
+                                n[i].volume_change,
+                              // Below 1e-6 R an offset is solver tolerance
+                              // (symmetric scenes have none): 0.
+                              offset < 1e-6 ? 0. : offset);
                 pcout << line;
               }
             scene.verbose_out << "largest volume change of a cell in one "

@@ -2,6 +2,7 @@
 // work, and the preparation of the output directory.
 
 #include <cellfront/core/error_message.h>
+#include <cellfront/front/triangle_grid.h>
 #include <cellfront/scene/scene.h>
 
 #include <deal.II/base/mpi.h>
@@ -492,6 +493,22 @@ namespace cellfront
                                    + ": the allowed range is h <= radius / 2 "
                                      "(refine the mesh or the mesh "
                                      "adaptation/maximum level)."));
+            // A nucleus with every vertex inside its membrane (a
+            // truncated sphere's flat bottom can cut a large one).
+            if (const auto &nucleus = surface_cells[i].nucleus)
+              {
+                const auto               &m = surface_cells[i].membrane;
+                const front::TriangleGrid grid(m, 2. * m.longest_edge());
+                for (const auto &p : nucleus->membrane.positions())
+                  AssertThrow(grid.inside(p),
+                              ExcMessage(
+                                "cells/nucleus area fraction: the nucleus of "
+                                "cell "
+                                + std::to_string(i)
+                                + " crosses or touches its membrane; the "
+                                  "nucleus must lie inside its cell (use a "
+                                  "smaller fraction or a rounder cell)."));
+              }
             for (unsigned int j = 0; j < i; ++j)
               AssertThrow(surface_cells[i].membrane.centroid().distance(
                             surface_cells[j].membrane.centroid())

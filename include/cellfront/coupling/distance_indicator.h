@@ -71,6 +71,7 @@ namespace cellfront
       /// The fronts' segments (triangles) in bins, for the last update():
       /// every membrane, and every nucleus.
       std::vector<std::unique_ptr<Grid>> membranes, nuclei;
+      bool                               updated = false;
       boost::signals2::connection        mesh_changed;
     };
   } // namespace coupling

@@ -25,7 +25,8 @@ namespace cellfront
   namespace coupling
   {
     /**
-     * The membranes of a 3D scene's cells (closed triangulated surfaces),
+     * The membranes of a 3D scene's cells (closed triangulated surfaces,
+     * nuclei's too),
      * immersed in the flow: the 3D counterpart of ImmersedFronts<2>, with
      * the same stages of one time step. Elastic vertex forces (the exact
      * gradient of the discrete energy, front::add_surface_elastic_forces)
@@ -33,7 +34,8 @@ namespace cellfront
      * vertices move with the interpolated velocity (Heun); each step checks
      * that no triangle folded and that no cell's volume drifted more than
      * 'front coupling/maximum area change', then restores the volume if
-     * 'conserve area' is on (front::TriangulatedSurface::restore_volume).
+     * 'conserve area' is on (front::TriangulatedSurface::restore_volume):
+     * every membrane, a cell's and its nucleus's, keeps its own volume.
      * The membrane force is explicit. Markers are replicated on every rank.
      */
     class ImmersedSurfaces
@@ -145,19 +147,18 @@ namespace cellfront
       void
       serialize(Archive &ar)
       {
-        for (auto &c : cell_list)
-          {
-            std::vector<dealii::Point<3>> x = c.membrane.positions();
-            ar(x);
-            if (Archive::is_loading)
-              {
-                if (x.size() != c.membrane.n_vertices())
-                  throw std::runtime_error(
-                    "the checkpoint's membranes and the scene's differ in "
-                    "their vertices.");
-                c.membrane.set_positions(x);
-              }
-          }
+        front::for_each_surface(cell_list, [&ar](front::ElasticSurface &s) {
+          std::vector<dealii::Point<3>> x = s.membrane.positions();
+          ar(x);
+          if (Archive::is_loading)
+            {
+              if (x.size() != s.membrane.n_vertices())
+                throw std::runtime_error(
+                  "the checkpoint's membranes and the scene's differ in "
+                  "their vertices.");
+              s.membrane.set_positions(x);
+            }
+        });
         ar(work, largest_drift);
         if (Archive::is_loading)
           {

@@ -21,8 +21,8 @@ namespace cellfront
      * cytoplasm and of the nucleus (1 inside, 0 outside) at points of the
      * flow's mesh. One implementation per file, chosen by name
      * (front coupling/indicator) through create_indicator(). The cells are
-     * those of the dimension: polylines in 2D, triangulated membranes in 3D
-     * (which have no nucleus yet).
+     * those of the dimension: polylines in 2D, triangulated membranes in 3D,
+     * each with its nucleus if it has one.
      */
     template <int dim>
     class Indicator

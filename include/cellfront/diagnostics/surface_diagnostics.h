@@ -49,15 +49,16 @@ namespace cellfront
     };
 
     SurfaceMeasures
-    measure(const front::SurfaceCell &cell);
+    measure(const front::ElasticSurface &surface);
 
     /**
      * The 3D cells' diagnostics: the time series cells.csv (volume and its
      * change, area change, centroid, D12, theta and the semi-axes, the
      * shear-plane profile's D, one row per cell and step; with adhesion the
      * bonds, the edges and footprint of the bonded microvilli and the contact
-     * area) and the membranes as ParaView files (membrane-NNNN.vtp with the
-     * vertex forces, membranes.pvd).
+     * area; with nuclei, each nucleus's volume change, centroid, D12 and
+     * theta) and the membranes, nuclei's too, as ParaView files
+     * (membrane-NNNN.vtp with the vertex forces, membranes.pvd).
      * Lengths in um in physical mode. Rank 0 writes; a failed write stops every
      * rank.
      */
@@ -69,6 +70,7 @@ namespace cellfront
                          const Units       &units,
                          const MPI_Comm     comm,
                          const bool         with_adhesion,
+                         const bool         with_nuclei,
                          const bool         resume = false);
 
       /// After serialize() has read a checkpoint: cut cells.csv back to its
@@ -85,7 +87,7 @@ namespace cellfront
       {
         if (!Archive::is_loading && root)
           csv_bytes = static_cast<unsigned long long>(csv.tellp());
-        ar(last_measures, pvd_records, csv_bytes);
+        ar(last_measures, last_nucleus_measures, pvd_records, csv_bytes);
       }
 
       /// `adhesion`: one summary per cell, or empty without adhesion.
@@ -111,6 +113,12 @@ namespace cellfront
       {
         return last_measures;
       }
+      /// Of the nuclei (one per cell, with nuclei; empty without).
+      const std::vector<SurfaceMeasures> &
+      last_nuclei() const
+      {
+        return last_nucleus_measures;
+      }
 
     private:
       const std::string                           directory;
@@ -119,7 +127,9 @@ namespace cellfront
       const bool                                  root;
       std::ofstream                               csv;
       const bool                                  with_adhesion;
+      const bool                                  with_nuclei;
       std::vector<SurfaceMeasures>                last_measures;
+      std::vector<SurfaceMeasures>                last_nucleus_measures;
       std::vector<std::pair<double, std::string>> pvd_records;
       unsigned long long                          csv_bytes = 0;
     };

@@ -112,8 +112,9 @@ namespace cellfront
       create(const Units &units) const;
 
       /// The cells of a 3D scene in solver units: triangulated membranes
-      /// (shapes sphere and truncated sphere); throws naming the entry for
-      /// what 3D cells do not have yet (a nucleus, bending).
+      /// (shapes sphere and truncated sphere), each with a concentric
+      /// spherical nucleus if asked; throws naming the entry for what 3D
+      /// cells cannot have (a 2D shape or law).
       std::vector<SurfaceCell>
       create_surfaces(const Units &units) const;
 

@@ -8,6 +8,8 @@
 #include <deal.II/base/tensor.h>
 
 #include <memory>
+#include <optional>
+#include <type_traits>
 #include <vector>
 
 namespace cellfront
@@ -15,13 +17,12 @@ namespace cellfront
   namespace front
   {
     /**
-     * One cell in 3D: its membrane, a closed triangulated surface whose
-     * vertices are the markers, the membrane's reference state and law, and
-     * the volume the cell keeps (the enclosed volume at the start), and its
-     * bending rigidity (null: none, nothing is computed). Solver units. The
-     * 3D counterpart of Cell<2> (no nucleus yet).
+     * One closed elastic membrane in 3D: a triangulated surface whose
+     * vertices are markers, its reference state and law, its bending
+     * rigidity (null: none, nothing is computed), and the volume it keeps
+     * and the area it had at the start. Solver units.
      */
-    struct SurfaceCell
+    struct ElasticSurface
     {
       TriangulatedSurface                     membrane;
       std::shared_ptr<const SurfaceReference> reference;
@@ -31,25 +32,60 @@ namespace cellfront
       double                                  reference_area   = 0.;
     };
 
-    /// A cell whose reference state is `membrane` as it is now, with
+    /**
+     * One cell in 3D: the elastic membrane it is, around its cytoplasm, and
+     * optionally a nucleus with a membrane of its own: the 3D counterpart
+     * of Cell<2>.
+     */
+    struct SurfaceCell : ElasticSurface
+    {
+      std::optional<ElasticSurface> nucleus;
+    };
+
+    /// A membrane whose reference state is `membrane` as it is now, with
     /// bending rigidity `kappa` (0: no bending).
+    ElasticSurface
+    make_elastic_surface(TriangulatedSurface               membrane,
+                         std::shared_ptr<const SurfaceLaw> law,
+                         const double                      kappa = 0.);
+
+    /// A cell without a nucleus, its membrane as make_elastic_surface().
     SurfaceCell
     make_surface_cell(TriangulatedSurface               membrane,
                       std::shared_ptr<const SurfaceLaw> law,
                       const double                      kappa = 0.);
 
-    /// The vertices of all membranes, concatenated cell by cell: the order
-    /// of every marker vector of the 3D fronts.
+    /// Call visit(surface) for every membrane of the cells (ElasticSurface,
+    /// const or not as the cells are), in the order of every marker vector
+    /// of the 3D fronts: membrane, then nucleus, cell by cell (as 2D's
+    /// for_each_front).
+    template <typename Cells, typename Visitor>
+    void
+    for_each_surface(Cells &cells, Visitor visit)
+    {
+      for (auto &cell : cells)
+        {
+          visit(static_cast<std::conditional_t<std::is_const_v<Cells>,
+                                               const ElasticSurface &,
+                                               ElasticSurface &>>(cell));
+          if (cell.nucleus)
+            visit(*cell.nucleus);
+        }
+    }
+
+    /// The vertices of all membranes, concatenated in the order of
+    /// for_each_surface(): the order of every marker vector of the 3D
+    /// fronts.
     std::vector<dealii::Point<3>>
     all_vertices(const std::vector<SurfaceCell> &cells);
 
     /// The elastic (and bending) forces on the fluid at every vertex of all
-    /// membranes (concatenated as all_vertices()).
+    /// membranes, nuclei's too (concatenated as all_vertices()).
     std::vector<dealii::Tensor<1, 3>>
     surface_forces(const std::vector<SurfaceCell> &cells);
 
-    /// The membranes' elastic energy, sum over cells and triangles of
-    /// A0 W(I1, J), plus their bending energy.
+    /// The membranes' elastic energy (nuclei's too), sum over surfaces and
+    /// triangles of A0 W(I1, J), plus their bending energy.
     double
     surface_energy(const std::vector<SurfaceCell> &cells);
 
@@ -61,6 +97,6 @@ namespace cellfront
      * K + G_s (4 G_s for the neo-Hookean law).
      */
     double
-    stiffest_triangle(const std::vector<SurfaceCell> &cells);
+    stiffest_triangle(const ElasticSurface &surface);
   } // namespace front
 } // namespace cellfront
