@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Mesh convergence of the 3D detachment scene over its first 0.5 ms (issue
+# 11; doc/detachment_3d.md, "Mesh convergence over the first 0.5 ms"): runs
+# prm/detachment_3d.prm at finest cells R/4, R/6 and R/8 with the same
+# membrane (surface subdivisions 4, 2562 vertices), one after the other on
+# one rank, and prints per mesh: h, DoFs, steps, wall time, and at the end
+# D12, the shear-plane profile's D, the centroid's x, the largest cluster
+# force, the contact area (from cells.csv) and the energy balance mismatch.
+# About 40 minutes on this machine.
+#   benchmarks/detachment_3d_convergence.sh [--build DIR] [--work DIR]
+#       [--end-time T (s)] [--subdivisions S]
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=$here/build work=$here/results/detachment_3d_convergence
+end_time=0.5e-3 subdivisions=4
+while [ $# -gt 0 ]; do
+  case $1 in
+    --build) build=$2; shift 2 ;;
+    --work) work=$2; shift 2 ;;
+    --end-time) end_time=$2; shift 2 ;;
+    --subdivisions) subdivisions=$2; shift 2 ;;
+    *) echo "unknown option $1" >&2; exit 1 ;;
+  esac
+done
+exe=$(cd "$build" && pwd)/cellfront
+mkdir -p "$work"
+work=$(cd "$work" && pwd)
+
+# finest cells, coarse cell size [um], maximum level (R = 6.5 um)
+for mesh in "R/4 6.5 2" "R/6 4.333333333333333 2" "R/8 6.5 3"; do
+  read -r h coarse level <<< "$mesh"
+  label=h${h#R/}-s$subdivisions
+  cat > "$work/$label.prm" <<PRM
+include $here/prm/detachment_3d.prm
+subsection mesh
+  set coarse cell size = $coarse
+end
+subsection mesh adaptation
+  set maximum level = $level
+end
+subsection cells
+  set surface subdivisions = $subdivisions
+end
+subsection simulation control
+  set end time          = $end_time
+  set output interval   = 0
+  set progress interval = 0
+  set output directory  = $work/$label
+end
+PRM
+  (cd "$work" && "$exe" "$label.prm" > "$work/$label.log" 2>&1)
+  /usr/bin/python3 - "$h" "$work/$label.log" "$work/$label/cells.csv" <<'PY'
+import csv, re, sys
+h, log, table = sys.argv[1:]
+text = open(log).read()
+cycle = re.search(r"^Cycle 0: (\d+) steps.*?, (\d+) dofs,.*wall time ([\d.]+) s", text, re.M)
+mismatch = re.search(r"relative mismatch (\S+)", text)
+rows = list(csv.DictReader(l for l in open(table) if not l.startswith("#")))
+end = rows[-1]
+print(f"{h:4} dofs {cycle.group(2):>7} steps {cycle.group(1):>4} wall {float(cycle.group(3)):7.0f} s"
+      f"  D12 {float(end['D12']):.5f}  D_profile {float(end['D_profile']):.5f}"
+      f"  x_c {float(end['x_c']):.4f} um  max force {float(end['max_bond_force']):.2f} pN"
+      f"  contact {float(end['contact_area']):.2f} um^2  energy mismatch {mismatch.group(1) if mismatch else '-'}")
+PY
+done
