@@ -25,27 +25,14 @@ done
 exe=$(cd "$build" && pwd)/cellfront
 mkdir -p "$work"
 work=$(cd "$work" && pwd)
+source "$here/benchmarks/detachment_3d_scene.sh"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
 printf "%-5s %-5s %-4s %-8s %-6s %-9s %-10s %-10s %-8s %-12s\n" ranks level s dofs steps wall[s] wall/step efficiency D12 max_force[pN]
 one=""
 for np in 1 2; do
   label=np$np-L$level-s$subdivisions-t$end_time
-  cat > "$work/$label.prm" <<PRM
-include $here/prm/detachment_3d.prm
-subsection mesh adaptation
-  set maximum level = $level
-end
-subsection cells
-  set surface subdivisions = $subdivisions
-end
-subsection simulation control
-  set end time          = $end_time
-  set output interval   = 0
-  set progress interval = 0
-  set output directory  = $work/$label
-end
-PRM
+  write_3d_scene "$work/$label.prm" "$level" "$subdivisions" "$end_time" "$work/$label"
   (cd "$work" && mpirun -np $np "$exe" "$label.prm" > "$work/$label.log" 2>&1)
   line=$(grep -m1 "^Cycle 0: [0-9]* steps" "$work/$label.log")
   steps=$(sed 's/^Cycle 0: \([0-9]*\) steps.*/\1/' <<< "$line")

@@ -25,29 +25,14 @@ done
 exe=$(cd "$build" && pwd)/cellfront
 mkdir -p "$work"
 work=$(cd "$work" && pwd)
+source "$here/benchmarks/detachment_3d_scene.sh"
 
 # finest cells, coarse cell size [um], maximum level (R = 6.5 um)
 for mesh in "R/4 6.5 2" "R/6 4.333333333333333 2" "R/8 6.5 3"; do
   read -r h coarse level <<< "$mesh"
   label=h${h#R/}-s$subdivisions
-  cat > "$work/$label.prm" <<PRM
-include $here/prm/detachment_3d.prm
-subsection mesh
-  set coarse cell size = $coarse
-end
-subsection mesh adaptation
-  set maximum level = $level
-end
-subsection cells
-  set surface subdivisions = $subdivisions
-end
-subsection simulation control
-  set end time          = $end_time
-  set output interval   = 0
-  set progress interval = 0
-  set output directory  = $work/$label
-end
-PRM
+  write_3d_scene "$work/$label.prm" "$level" "$subdivisions" "$end_time" \
+    "$work/$label" "$coarse"
   (cd "$work" && "$exe" "$label.prm" > "$work/$label.log" 2>&1)
   /usr/bin/python3 - "$h" "$work/$label.log" "$work/$label/cells.csv" <<'PY'
 import csv, re, sys
