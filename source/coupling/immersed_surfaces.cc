@@ -131,20 +131,25 @@ namespace cellfront
                                    "non-finite."));
         }
       set_all_markers(x);
-      // Every surface with its name in messages: "the membrane of cell i"
-      // or "the nucleus of cell i".
+      // Every surface, and its cell (for messages).
       std::vector<front::ElasticSurface *> surfaces;
-      std::vector<std::string>             names;
+      std::vector<unsigned int>            cell_of;
       for (unsigned int i = 0; i < cell_list.size(); ++i)
         {
           surfaces.push_back(&cell_list[i]);
-          names.push_back("the membrane of cell " + std::to_string(i));
+          cell_of.push_back(i);
           if (cell_list[i].nucleus)
             {
               surfaces.push_back(&*cell_list[i].nucleus);
-              names.push_back("the nucleus of cell " + std::to_string(i));
+              cell_of.push_back(i);
             }
         }
+      const auto name = [&](const unsigned int i) {
+        const unsigned int c = cell_of[i];
+        return std::string(surfaces[i] == &cell_list[c] ? "the membrane" :
+                                                          "the nucleus")
+               + " of cell " + std::to_string(c);
+      };
       // A triangle folded over when its normal turns against the mean of its
       // vertices' normals.
       const auto check_folds = [&](const unsigned int i) {
@@ -157,7 +162,7 @@ namespace cellfront
               = s.area_normal(t)
                 * (normals[v[0]] + normals[v[1]] + normals[v[2]]);
             AssertThrow(folded > 0,
-                        ExcMessage(names[i] + " folded (triangle "
+                        ExcMessage(name(i) + " folded (triangle "
                                    + std::to_string(t)
                                    + " turned over): the time step is too "
                                      "large for this stiffness and mesh, or "
@@ -174,7 +179,7 @@ namespace cellfront
           largest_drift = std::max(largest_drift, std::abs(change));
           AssertThrow(std::abs(change) <= parameters.maximum_area_change,
                       ExcMessage(
-                        "the volume inside " + names[i] + " changed by "
+                        "the volume inside " + name(i) + " changed by "
                         + std::to_string(100. * change)
                         + "%, more than front coupling/maximum area change = "
                         + std::to_string(100. * parameters.maximum_area_change)
