@@ -31,8 +31,9 @@ namespace
   }
 
   const char *const dimension_documentation
-    = "Space dimension of the scene: 2 (the paper's model, with cells) or 3 "
-      "(a box channel; flow only for now: no cells).";
+    = "Space dimension of the scene: 2 (the paper's model: circular cells, "
+      "i.e. cylinders in 3D flow) or 3 (a box channel with spherical cells "
+      "as triangulated surfaces).";
 
   /// The file's top-level 'dimension', which picks the Scene to build.
   class Dimension : public dealii::ParameterAcceptor

@@ -197,6 +197,27 @@ namespace cellfront
       std::vector<double>                      moments(n_markers * stride, 0.);
       std::vector<std::vector<Tensor<1, dim>>> offsets;
 
+      // QGauss<dim> is the tensor product of QGauss<1>, the first
+      // coordinate fastest: point q has index grid_index[c][q] along c; the
+      // point with index i along c and 0 along the others is
+      // grid_point[c][i], and grid_corner[c][q] =
+      // grid_point[c][grid_index[c][q]] is where point q's coordinate c is read
+      // on a grid.
+      std::array<std::vector<unsigned int>, dim> grid_index, grid_point,
+        grid_corner;
+      std::array<std::vector<double>, dim> kernel_1d;
+      for (unsigned int c = 0, stride = 1; c < dim; ++c, stride *= n_quadrature)
+        {
+          kernel_1d[c].resize(n_quadrature);
+          for (unsigned int i = 0; i < n_quadrature; ++i)
+            grid_point[c].push_back(i * stride);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              grid_index[c].push_back((q / stride) % n_quadrature);
+              grid_corner[c].push_back(grid_point[c][grid_index[c].back()]);
+            }
+        }
+
       // The raw weights and their moments. `kernel` has its static type: for
       // the kernels of this library (final classes) kernel.value() is
       // inlined, no virtual call per evaluation.
@@ -224,30 +245,53 @@ namespace cellfront
               CellEntry                   entry;
               std::vector<Tensor<1, dim>> entry_offsets;
               entry.cell = cell;
+              // On an axis-parallel cell the Gauss points form a grid, and
+              // the tensor-product kernel needs the 1D kernel at its n
+              // coordinates per direction only: dim n instead of dim n^dim
+              // evaluations per marker (the same values to round-off).
+              bool on_grid = true;
+              for (unsigned int q = 0; q < quadrature.size() && on_grid; ++q)
+                for (unsigned int c = 0; c < dim; ++c)
+                  on_grid = on_grid
+                            && std::abs(fe_values.quadrature_point(q)[c]
+                                        - fe_values.quadrature_point(
+                                          grid_corner[c][q])[c])
+                                 <= 1e-12 * cell->diameter();
               for (const unsigned int m : candidates)
-                for (unsigned int q = 0; q < quadrature.size(); ++q)
-                  {
-                    // w = D(d) JxW, D the tensor product of the 1D kernel.
-                    const Tensor<1, dim> d
-                      = fe_values.quadrature_point(q) - X[m];
-                    double w = fe_values.JxW(q);
+                {
+                  if (on_grid)
                     for (unsigned int c = 0; c < dim; ++c)
-                      w *= kernel.value(d[c], h);
-                    if (w == 0.)
-                      continue;
-                    entry.marker.push_back(m);
-                    entry.weight.push_back(w);
-                    entry.q_index.push_back(q);
-                    entry_offsets.push_back(d);
-                    double *M = &moments[m * stride];
-                    M[0] += w;
-                    for (unsigned int a = 0; a < dim; ++a)
-                      {
-                        M[1 + a] += w * d[a];
-                        for (unsigned int b = 0; b < dim; ++b)
-                          M[1 + dim + a * dim + b] += w * d[a] * d[b];
-                      }
-                  }
+                      for (unsigned int i = 0; i < n_quadrature; ++i)
+                        kernel_1d[c][i]
+                          = kernel.value(fe_values.quadrature_point(
+                                           grid_point[c][i])[c]
+                                           - X[m][c],
+                                         h);
+                  for (unsigned int q = 0; q < quadrature.size(); ++q)
+                    {
+                      // w = D(d) JxW, D the tensor product of the 1D kernel.
+                      const Tensor<1, dim> d
+                        = fe_values.quadrature_point(q) - X[m];
+                      double w = fe_values.JxW(q);
+                      for (unsigned int c = 0; c < dim; ++c)
+                        w *= on_grid ? kernel_1d[c][grid_index[c][q]] :
+                                       kernel.value(d[c], h);
+                      if (w == 0.)
+                        continue;
+                      entry.marker.push_back(m);
+                      entry.weight.push_back(w);
+                      entry.q_index.push_back(q);
+                      entry_offsets.push_back(d);
+                      double *M = &moments[m * stride];
+                      M[0] += w;
+                      for (unsigned int a = 0; a < dim; ++a)
+                        {
+                          M[1 + a] += w * d[a];
+                          for (unsigned int b = 0; b < dim; ++b)
+                            M[1 + dim + a * dim + b] += w * d[a] * d[b];
+                        }
+                    }
+                }
               if (!entry.marker.empty())
                 {
                   entries.push_back(std::move(entry));
@@ -353,8 +397,7 @@ namespace cellfront
     template <int dim>
     template <typename Body>
     void
-    DeltaCoupling<dim>::for_each_contribution(const UpdateFlags flags,
-                                              Body              body) const
+    DeltaCoupling<dim>::for_each_entry(const UpdateFlags flags, Body body) const
     {
       const auto                    &fe = dofs.get_fe();
       std::unique_ptr<FEValues<dim>> fe_values;
@@ -370,44 +413,53 @@ namespace cellfront
                                                           entry.unit_points),
                                                         flags);
           fe_values->reinit(entry.cell);
-          for (unsigned int k = 0; k < entry.marker.size(); ++k)
-            body(entry,
-                 *fe_values,
-                 k,
-                 method == Method::regularized_delta ? entry.q_index[k] : k);
+          body(entry, *fe_values);
         }
     }
 
 
 
     template <int dim>
-    template <typename Body>
+    unsigned int
+    DeltaCoupling<dim>::point_of(const CellEntry   &entry,
+                                 const unsigned int k) const
+    {
+      return method == Method::regularized_delta ? entry.q_index[k] : k;
+    }
+
+
+
+    template <int dim>
+    template <typename AtPoints>
     std::vector<double>
     DeltaCoupling<dim>::sum_over_contributions(
       const VectorType  &vector,
       const UpdateFlags  flags,
       const unsigned int values_per_marker,
-      Body               body) const
+      AtPoints           at_points) const
     {
+      // The field at each evaluation point of a cell once, then its weighted
+      // sum per contribution: n_points x n_dofs + contributions x values
+      // operations per cell instead of contributions x n_dofs (a 3D cell near
+      // the membrane carries thousands of contributions).
       std::vector<double> sums(n_markers * values_per_marker, 0.);
       Vector<double>      local(dofs.get_fe().n_dofs_per_cell());
-      const CellEntry    *current = nullptr;
-      for_each_contribution(flags,
-                            [&](const CellEntry     &entry,
-                                const FEValues<dim> &fe_values,
-                                const unsigned int   k,
-                                const unsigned int   q) {
-                              if (current != &entry)
-                                {
-                                  entry.cell->get_dof_values(vector, local);
-                                  current = &entry;
-                                }
-                              body(fe_values,
-                                   q,
-                                   entry.weight[k],
-                                   local,
-                                   &sums[entry.marker[k] * values_per_marker]);
-                            });
+      std::vector<double> at;
+      for_each_entry(
+        flags,
+        [&](const CellEntry &entry, const FEValues<dim> &fe_values) {
+          entry.cell->get_dof_values(vector, local);
+          at.assign(fe_values.n_quadrature_points * values_per_marker, 0.);
+          at_points(fe_values, local, at.data());
+          for (unsigned int k = 0; k < entry.marker.size(); ++k)
+            {
+              const double  w   = entry.weight[k];
+              const double *a   = &at[point_of(entry, k) * values_per_marker];
+              double       *sum = &sums[entry.marker[k] * values_per_marker];
+              for (unsigned int v = 0; v < values_per_marker; ++v)
+                sum[v] += w * a[v];
+            }
+        });
       Utilities::MPI::sum(sums, dofs.get_communicator(), sums);
       return sums;
     }
@@ -425,13 +477,12 @@ namespace cellfront
         update_values,
         dim,
         [&](const FEValues<dim>  &fe_values,
-            const unsigned int    q,
-            const double          weight,
             const Vector<double> &local,
-            double               *sum) {
-          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-            sum[fe.system_to_component_index(i).first]
-              += weight * local(i) * fe_values.shape_value(i, q);
+            double               *at) {
+          for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
+            for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+              at[q * dim + fe.system_to_component_index(i).first]
+                += local(i) * fe_values.shape_value(i, q);
         });
       U.resize(n_markers);
       for (unsigned int m = 0; m < n_markers; ++m)
@@ -453,17 +504,16 @@ namespace cellfront
         update_gradients,
         dim * dim,
         [&](const FEValues<dim>  &fe_values,
-            const unsigned int    q,
-            const double          weight,
             const Vector<double> &local,
-            double               *sum) {
-          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-            {
-              const unsigned int   c = fe.system_to_component_index(i).first;
-              const Tensor<1, dim> g = fe_values.shape_grad(i, q);
-              for (unsigned int d = 0; d < dim; ++d)
-                sum[c * dim + d] += weight * local(i) * g[d];
-            }
+            double               *at) {
+          for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
+            for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+              {
+                const unsigned int   c = fe.system_to_component_index(i).first;
+                const Tensor<1, dim> g = fe_values.shape_grad(i, q);
+                for (unsigned int d = 0; d < dim; ++d)
+                  at[(q * dim + c) * dim + d] += local(i) * g[d];
+              }
         });
       G.resize(n_markers);
       for (unsigned int m = 0; m < n_markers; ++m)
@@ -475,42 +525,58 @@ namespace cellfront
 
 
     template <int dim>
+    template <typename ToCell>
+    void
+    DeltaCoupling<dim>::spread_vectors(
+      const std::vector<Tensor<1, dim>> &vectors,
+      const UpdateFlags                  flags,
+      const AffineConstraints<double>   &constraints,
+      VectorType                        &rhs,
+      ToCell                             to_cell) const
+    {
+      // As sum_over_contributions, the other way round: the weighted vectors
+      // summed per evaluation point first, then tested once per point.
+      AssertDimension(vectors.size(), n_markers);
+      const auto                          &fe = dofs.get_fe();
+      Vector<double>                       cell_rhs(fe.n_dofs_per_cell());
+      std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
+      std::vector<Tensor<1, dim>>          at;
+      for_each_entry(
+        flags,
+        [&](const CellEntry &entry, const FEValues<dim> &fe_values) {
+          at.assign(fe_values.n_quadrature_points, Tensor<1, dim>());
+          for (unsigned int k = 0; k < entry.marker.size(); ++k)
+            at[point_of(entry, k)]
+              += entry.weight[k] * vectors[entry.marker[k]];
+          cell_rhs = 0;
+          to_cell(fe_values, at, cell_rhs);
+          entry.cell->get_dof_indices(indices);
+          constraints.distribute_local_to_global(cell_rhs, indices, rhs);
+        });
+    }
+
+
+
+    template <int dim>
     void
     DeltaCoupling<dim>::spread(const std::vector<Tensor<1, dim>> &F,
                                const AffineConstraints<double>   &constraints,
                                VectorType                        &rhs) const
     {
-      AssertDimension(F.size(), n_markers);
-      const auto                          &fe = dofs.get_fe();
-      Vector<double>                       cell_rhs(fe.n_dofs_per_cell());
-      std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
-      const CellEntry                     *current = nullptr;
-      const auto                           flush   = [&]() {
-        if (current)
-          {
-            current->cell->get_dof_indices(indices);
-            constraints.distribute_local_to_global(cell_rhs, indices, rhs);
-          }
-      };
-      for_each_contribution(
-        update_values,
-        [&](const CellEntry     &entry,
-            const FEValues<dim> &fe_values,
-            const unsigned int   k,
-            const unsigned int   q) {
-          if (current != &entry)
-            {
-              flush();
-              cell_rhs = 0;
-              current  = &entry;
-            }
-          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-            cell_rhs(i)
-              += entry.weight[k]
-                 * F[entry.marker[k]][fe.system_to_component_index(i).first]
-                 * fe_values.shape_value(i, q);
-        });
-      flush();
+      const auto &fe = dofs.get_fe();
+      spread_vectors(F,
+                     update_values,
+                     constraints,
+                     rhs,
+                     [&](const FEValues<dim>               &fe_values,
+                         const std::vector<Tensor<1, dim>> &at,
+                         Vector<double>                    &cell_rhs) {
+                       for (unsigned int q = 0; q < at.size(); ++q)
+                         for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+                           cell_rhs(i)
+                             += at[q][fe.system_to_component_index(i).first]
+                                * fe_values.shape_value(i, q);
+                     });
     }
 
 
@@ -523,36 +589,18 @@ namespace cellfront
       VectorType                        &rhs) const
     {
       Assert(method == Method::regularized_delta, ExcNotImplemented());
-      AssertDimension(G.size(), n_markers);
-      const auto                          &fe = dofs.get_fe();
-      Vector<double>                       cell_rhs(fe.n_dofs_per_cell());
-      std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
-      const CellEntry                     *current = nullptr;
-      const auto                           flush   = [&]() {
-        if (current)
-          {
-            current->cell->get_dof_indices(indices);
-            constraints.distribute_local_to_global(cell_rhs, indices, rhs);
-          }
-      };
-      for_each_contribution(update_gradients,
-                            [&](const CellEntry     &entry,
-                                const FEValues<dim> &fe_values,
-                                const unsigned int   k,
-                                const unsigned int   q) {
-                              if (current != &entry)
-                                {
-                                  flush();
-                                  cell_rhs = 0;
-                                  current  = &entry;
-                                }
-                              for (unsigned int i = 0; i < fe.n_dofs_per_cell();
-                                   ++i)
-                                cell_rhs(i) += entry.weight[k]
-                                               * (G[entry.marker[k]]
-                                                  * fe_values.shape_grad(i, q));
-                            });
-      flush();
+      const auto &fe = dofs.get_fe();
+      spread_vectors(G,
+                     update_gradients,
+                     constraints,
+                     rhs,
+                     [&](const FEValues<dim>               &fe_values,
+                         const std::vector<Tensor<1, dim>> &at,
+                         Vector<double>                    &cell_rhs) {
+                       for (unsigned int q = 0; q < at.size(); ++q)
+                         for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+                           cell_rhs(i) += at[q] * fe_values.shape_grad(i, q);
+                     });
     }
 
     template class DeltaCoupling<2>;

@@ -16,18 +16,18 @@ namespace cellfront
     using namespace dealii;
 
     SurfaceMeasures
-    measure(const front::ElasticSurface &cell)
+    measure(const front::ElasticSurface &surface)
     {
       SurfaceMeasures m;
-      m.volume        = cell.membrane.volume();
-      m.volume_change = m.volume / cell.reference_volume - 1.;
-      m.area_change   = cell.membrane.area() / cell.reference_area - 1.;
-      m.centroid      = cell.membrane.centroid();
-      const auto e    = front::equivalent_ellipsoid(cell.membrane);
+      m.volume        = surface.membrane.volume();
+      m.volume_change = m.volume / surface.reference_volume - 1.;
+      m.area_change   = surface.membrane.area() / surface.reference_area - 1.;
+      m.centroid      = surface.membrane.centroid();
+      const auto e    = front::equivalent_ellipsoid(surface.membrane);
       m.D             = e.D12;
       m.theta         = e.theta;
       m.semi_axes     = e.semi_axes;
-      m.profile_D     = front::shear_plane_profile(cell.membrane).D;
+      m.profile_D     = front::shear_plane_profile(surface.membrane).D;
       return m;
     }
 

@@ -44,11 +44,23 @@ namespace cellfront
                     "rho or mu, semi-implicit convection), rebuild its AMG "
                     "at least every this many steps and reuse it in between "
                     "(it is built on a copy of the matrix). A mesh change, a "
-                    "new dt or a solve that needs more than 1.5 times (plus "
+                    "new dt (see 'momentum preconditioner step tolerance') "
+                    "or a solve that needs more than 1.5 times (plus "
                     "2) the iterations of the first one with it rebuilds it "
                     "sooner.",
                     this->prm,
                     Patterns::Integer(1));
+      add_parameter(
+        "momentum preconditioner step tolerance",
+        preconditioner_step_tolerance,
+        "A new time step changes the mass term alpha0 rho / dt of the "
+        "momentum matrix; the AMG is rebuilt for it only when alpha0 / dt "
+        "differs from that of the matrix the AMG was built from by more than "
+        "this fraction (0: at every change of dt). The AMG of a matrix with "
+        "a slightly different dt still preconditions well, and a solve that "
+        "needs clearly more iterations rebuilds it anyway.",
+        this->prm,
+        Patterns::Double(0., 10.));
       add_parameter("momentum AMG coarse size",
                     momentum_coarse_size,
                     "ML coarsens the momentum operator until a level has at "

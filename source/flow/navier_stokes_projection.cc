@@ -757,17 +757,24 @@ namespace cellfront
       momentum_rhs.compress(VectorOperation::add);
       chi = Utilities::MPI::min(local_min_density, mpi_communicator);
 
+      // A new dt changes the mass term alpha0 rho / dt of every row; the AMG
+      // of the matrix before (built on a copy) stays a good preconditioner
+      // for a small change, and a solve that degrades rebuilds it anyway.
       const bool new_operator
         = !momentum_matrix_valid
-          || std::abs(momentum_mass_coefficient - mass_coefficient)
-               > 1e-12 * mass_coefficient;
+          || std::abs(amg_mass_coefficient - mass_coefficient)
+               > parameters.preconditioner_step_tolerance
+                   * amg_mass_coefficient;
       if (assemble_matrix)
         ++n_assemblies_since_amg;
       if (assemble_matrix
           && (new_operator || momentum_amg_degraded
               || n_assemblies_since_amg
                    >= parameters.preconditioner_rebuild_interval))
-        build_momentum_preconditioner();
+        {
+          build_momentum_preconditioner();
+          amg_mass_coefficient = mass_coefficient;
+        }
       if (assemble_matrix)
         {
           momentum_matrix_valid     = true;

@@ -425,7 +425,7 @@ namespace cellfront
       };
       const auto   law   = law_with(membrane_law, membrane_stiffness);
       const double kappa = bending_rigidity / (tension_scale * L * L);
-      const auto   nucleus_law_
+      const auto   nucleus_surface_law
         = law_with(nucleus_law == "same as cell" ? membrane_law : nucleus_law,
                    nucleus_stiffness > 0 ? nucleus_stiffness :
                                            membrane_stiffness);
@@ -466,7 +466,7 @@ namespace cellfront
                 = std::cbrt(3. * nucleus_fraction * m.volume() / (4. * M_PI));
               cells.back().nucleus = make_elastic_surface(
                 icosphere(m.centroid(), r, surface_subdivisions),
-                nucleus_law_,
+                nucleus_surface_law,
                 nucleus_kappa);
             }
         }

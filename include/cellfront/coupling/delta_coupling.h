@@ -137,22 +137,38 @@ namespace cellfront
         std::vector<dealii::Point<dim>> unit_points;
       };
 
-      /// Call body(entry, fe_values, k, q) for every contribution k of every
-      /// cell entry, fe_values reinitialized on the entry's cell with
-      /// `flags`, q the evaluation point of contribution k.
+      /// Call body(entry, fe_values) for every cell entry, fe_values
+      /// reinitialized on the entry's cell with `flags` at its evaluation
+      /// points (the Gauss points, or the markers' unit points).
       template <typename Body>
       void
-      for_each_contribution(const dealii::UpdateFlags flags, Body body) const;
+      for_each_entry(const dealii::UpdateFlags flags, Body body) const;
 
-      /// Per marker, `values_per_marker` sums over its contributions:
-      /// body(fe_values, q, weight, cell values of `vector`, the marker's
-      /// sums) adds to them; reduced over all ranks.
-      template <typename Body>
+      /// The evaluation point of contribution k of `entry`.
+      unsigned int
+      point_of(const CellEntry &entry, const unsigned int k) const;
+
+      /// Per marker, `values_per_marker` weighted sums over its
+      /// contributions of a field that at_points(fe_values, cell values of
+      /// `vector`, values) evaluates at every point of a cell (`values`:
+      /// points x values_per_marker, zeroed); reduced over all ranks.
+      template <typename AtPoints>
       std::vector<double>
       sum_over_contributions(const VectorType         &vector,
                              const dealii::UpdateFlags flags,
                              const unsigned int        values_per_marker,
-                             Body                      body) const;
+                             AtPoints                  at_points) const;
+
+      /// Spread one vector per marker: per cell, the weighted vectors summed
+      /// at each point, then to_cell(fe_values, sums at the points, cell
+      /// right-hand side) tests them; added to `rhs` through `constraints`.
+      template <typename ToCell>
+      void
+      spread_vectors(const std::vector<dealii::Tensor<1, dim>> &vectors,
+                     const dealii::UpdateFlags                  flags,
+                     const dealii::AffineConstraints<double>   &constraints,
+                     VectorType                                &rhs,
+                     ToCell                                     to_cell) const;
 
       void
       reinit_regularized(const std::vector<dealii::Point<dim>> &markers);

@@ -38,6 +38,11 @@ namespace cellfront
       /// a solve with it needs clearly more iterations than the first).
       unsigned int preconditioner_rebuild_interval = 10;
 
+      /// A new time step rebuilds the momentum AMG only when the mass
+      /// coefficient alpha0 / dt differs from the AMG's by more than this
+      /// fraction of it (0: at every change of dt).
+      double preconditioner_step_tolerance = 0.;
+
       /// Rows of the momentum AMG's coarsest (directly solved) level.
       unsigned int momentum_coarse_size = 100;
 

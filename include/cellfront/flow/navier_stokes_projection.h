@@ -432,13 +432,16 @@ namespace cellfront
       VectorType velocity_n, velocity_nm1;
       VectorType pressure_n, increment_n, increment_nm1;
 
-      bool         momentum_matrix_valid     = false;
-      double       momentum_mass_coefficient = 0.;
-      bool         momentum_symmetric        = true;
-      double       chi                       = 1.;
-      double       current_time              = 0.;
-      unsigned int n_steps                   = 0;
-      double       h_min                     = 1.;
+      bool   momentum_matrix_valid     = false;
+      double momentum_mass_coefficient = 0.;
+      /// The mass coefficient alpha0 / dt of the matrix the momentum AMG
+      /// was built from.
+      double       amg_mass_coefficient = 0.;
+      bool         momentum_symmetric   = true;
+      double       chi                  = 1.;
+      double       current_time         = 0.;
+      unsigned int n_steps              = 0;
+      double       h_min                = 1.;
       /// Length of the last step, and the step scales dt_k / alpha0_k of the
       /// steps that made increment_n and increment_nm1 (see advance()).
       double previous_dt         = 0.;
