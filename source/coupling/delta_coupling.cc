@@ -525,14 +525,14 @@ namespace cellfront
 
 
     template <int dim>
-    template <typename ToCell>
+    template <typename Test>
     void
     DeltaCoupling<dim>::spread_vectors(
       const std::vector<Tensor<1, dim>> &vectors,
       const UpdateFlags                  flags,
       const AffineConstraints<double>   &constraints,
       VectorType                        &rhs,
-      ToCell                             to_cell) const
+      Test                               test) const
     {
       // As sum_over_contributions, the other way round: the weighted vectors
       // summed per evaluation point first, then tested once per point.
@@ -549,7 +549,9 @@ namespace cellfront
             at[point_of(entry, k)]
               += entry.weight[k] * vectors[entry.marker[k]];
           cell_rhs = 0;
-          to_cell(fe_values, at, cell_rhs);
+          for (unsigned int q = 0; q < at.size(); ++q)
+            for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+              cell_rhs(i) += test(fe_values, at[q], i, q);
           entry.cell->get_dof_indices(indices);
           constraints.distribute_local_to_global(cell_rhs, indices, rhs);
         });
@@ -568,14 +570,12 @@ namespace cellfront
                      update_values,
                      constraints,
                      rhs,
-                     [&](const FEValues<dim>               &fe_values,
-                         const std::vector<Tensor<1, dim>> &at,
-                         Vector<double>                    &cell_rhs) {
-                       for (unsigned int q = 0; q < at.size(); ++q)
-                         for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-                           cell_rhs(i)
-                             += at[q][fe.system_to_component_index(i).first]
-                                * fe_values.shape_value(i, q);
+                     [&](const FEValues<dim>  &fe_values,
+                         const Tensor<1, dim> &f,
+                         const unsigned int    i,
+                         const unsigned int    q) {
+                       return f[fe.system_to_component_index(i).first]
+                              * fe_values.shape_value(i, q);
                      });
     }
 
@@ -589,17 +589,15 @@ namespace cellfront
       VectorType                        &rhs) const
     {
       Assert(method == Method::regularized_delta, ExcNotImplemented());
-      const auto &fe = dofs.get_fe();
       spread_vectors(G,
                      update_gradients,
                      constraints,
                      rhs,
-                     [&](const FEValues<dim>               &fe_values,
-                         const std::vector<Tensor<1, dim>> &at,
-                         Vector<double>                    &cell_rhs) {
-                       for (unsigned int q = 0; q < at.size(); ++q)
-                         for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-                           cell_rhs(i) += at[q] * fe_values.shape_grad(i, q);
+                     [](const FEValues<dim>  &fe_values,
+                        const Tensor<1, dim> &g,
+                        const unsigned int    i,
+                        const unsigned int    q) {
+                       return g * fe_values.shape_grad(i, q);
                      });
     }
 

@@ -160,15 +160,16 @@ namespace cellfront
                              AtPoints                  at_points) const;
 
       /// Spread one vector per marker: per cell, the weighted vectors summed
-      /// at each point, then to_cell(fe_values, sums at the points, cell
-      /// right-hand side) tests them; added to `rhs` through `constraints`.
-      template <typename ToCell>
+      /// at each point (v_q), then entry i of the cell's right-hand side
+      /// += test(fe_values, v_q, i, q) over the points; added to `rhs`
+      /// through `constraints`.
+      template <typename Test>
       void
       spread_vectors(const std::vector<dealii::Tensor<1, dim>> &vectors,
                      const dealii::UpdateFlags                  flags,
                      const dealii::AffineConstraints<double>   &constraints,
                      VectorType                                &rhs,
-                     ToCell                                     to_cell) const;
+                     Test                                       test) const;
 
       void
       reinit_regularized(const std::vector<dealii::Point<dim>> &markers);
