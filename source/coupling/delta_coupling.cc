@@ -206,14 +206,14 @@ namespace cellfront
       std::array<std::vector<unsigned int>, dim> grid_index, grid_point,
         grid_corner;
       std::array<std::vector<double>, dim> kernel_1d;
-      for (unsigned int c = 0, stride = 1; c < dim; ++c, stride *= n_quadrature)
+      for (unsigned int c = 0, step = 1; c < dim; ++c, step *= n_quadrature)
         {
           kernel_1d[c].resize(n_quadrature);
           for (unsigned int i = 0; i < n_quadrature; ++i)
-            grid_point[c].push_back(i * stride);
+            grid_point[c].push_back(i * step);
           for (unsigned int q = 0; q < quadrature.size(); ++q)
             {
-              grid_index[c].push_back((q / stride) % n_quadrature);
+              grid_index[c].push_back((q / step) % n_quadrature);
               grid_corner[c].push_back(grid_point[c][grid_index[c].back()]);
             }
         }
