@@ -19,7 +19,11 @@
 // - with a concentric nucleus holding 44% of the volume (as cells/nucleus
 //   makes it), I_nucleus has the same excess over the nucleus's volume with
 //   its own radius (to 1%, h = R/4 and R/8; measured 0.0-0.1%), and
-//   I_cytoplasm stays the membrane's.
+//   I_cytoplasm stays the membrane's;
+// - poisson (lap I = div G): int I dV converges to the volumes of membrane
+//   and nucleus at a mean rate of at least 1, and beyond two kernel
+//   supports I is the sharp H(-d) to 1.5e-2 (below, where the Poisson
+//   indicator is checked).
 #include <cellfront/coupling/indicator.h>
 #include <cellfront/front/surface_cell.h>
 #include <cellfront/front/triangle_grid.h>
@@ -27,6 +31,8 @@
 #include <deal.II/grid/grid_generator.h>
 
 #include <deal.II/distributed/tria.h>
+
+#include <limits>
 
 #include "indicator_test_tools.h"
 #include "tests.h"
@@ -193,6 +199,77 @@ main(int argc, char **argv)
     check("nucleus: I_n and I_c equal H(-d) of their own surfaces point by "
           "point (1e-14)",
           largest_mismatch < 1e-14);
+  }
+  // The Poisson indicator (lap I = div G, G the spread -n dA of the
+  // triangles, clipped to [0, 1]), membrane and nucleus: int I dV converges
+  // to the enclosed volumes at least at first order (the clipping costs
+  // conservation at O(h), as in 2D: tests/indicators; measured rates 1.8
+  // and 1.7), and two kernel supports (2 h) away from each surface I is the
+  // sharp H(-d): there I is the double-layer potential of the triangles
+  // with their centroids as one-point rule, whose error is set by the
+  // edges, not by h (measured 0.51-0.71% at h = R/2 to R/8; the tolerance
+  // is twice that).
+  {
+    const auto               &cell           = cells[0];
+    const double              nucleus_volume = cell.nucleus->membrane.volume();
+    const front::TriangleGrid nucleus_grid(cell.nucleus->membrane, 0.1);
+    const front::TriangleGrid membrane_grid(cell.membrane, 0.1);
+    std::vector<double>       errors, nucleus_errors;
+    double                    largest_far = 0;
+    for (unsigned int level = 3; level <= 5; ++level)
+      {
+        parallel::distributed::Triangulation<3> tria(comm);
+        const double                            h = 4. / std::pow(2., level);
+        const auto                              indicator
+          = cellfront_tests::cube_indicator(tria, level, "poisson");
+        indicator->update(cells);
+        // H(-d) beyond the support, NaN (not compared) within it.
+        const double width     = 2. * h;
+        const auto   sharp_far = [width](const front::TriangleGrid &grid) {
+          return [&grid, width](const Point<3> &x) {
+            const double d = grid.signed_distance(x, width);
+            if (std::abs(d) < width)
+              return std::numeric_limits<double>::quiet_NaN();
+            return d < 0 ? 1. : 0.;
+          };
+        };
+        auto [nucleus_integral, nucleus_far]
+          = cellfront_tests::integrate_indicator(tria,
+                                                 *indicator,
+                                                 3,
+                                                 sharp_far(nucleus_grid),
+                                                 false,
+                                                 /*of_nucleus=*/true);
+        auto [integral, far]
+          = cellfront_tests::integrate_indicator(tria,
+                                                 *indicator,
+                                                 3,
+                                                 sharp_far(membrane_grid));
+        integral         = Utilities::MPI::sum(integral, comm);
+        nucleus_integral = Utilities::MPI::sum(nucleus_integral, comm);
+        far = Utilities::MPI::max(std::max(far, nucleus_far), comm);
+        errors.push_back(std::abs(integral - volume) / volume);
+        nucleus_errors.push_back(std::abs(nucleus_integral - nucleus_volume)
+                                 / nucleus_volume);
+        if (level >= 4)
+          largest_far = std::max(largest_far, far);
+        if (root)
+          std::cout << "poisson h = " << h
+                    << ": |int I - V| / V = " << sci(errors.back(), 2)
+                    << ", nucleus " << sci(nucleus_errors.back(), 2)
+                    << "; largest |I - H(-d)| beyond two supports "
+                    << sci(far, 2) << std::endl;
+      }
+    const double rate = 0.5 * std::log2(errors[0] / errors[2]);
+    const double nucleus_rate
+      = 0.5 * std::log2(nucleus_errors[0] / nucleus_errors[2]);
+    if (root)
+      std::cout << "poisson: mean rates " << sci(rate, 1) << ", nucleus "
+                << sci(nucleus_rate, 1) << std::endl;
+    check("poisson: int I dV -> V at mean rate >= 1, membrane and nucleus",
+          rate >= 1. && nucleus_rate >= 1.);
+    check("poisson: I = H(-d) beyond two supports to 1.5e-2 (h = R/4, R/8)",
+          largest_far < 1.5e-2);
   }
   return check.ok ? 0 : 1;
 }

@@ -204,7 +204,8 @@ main()
   // 5. Footprint and contact: the bonded bases lie on the disk of diameter
   //    l0, so their convex hull is inside it and their z extent within
   //    +-l0/2; the contact area is the flat part, a polygon inscribed in
-  //    the disk (at 642 vertices its area is within 15% of pi l0^2 / 4).
+  //    the disk, whose rim conforms to the triangulation (at 642 vertices
+  //    1.2% below pi l0^2 / 4: tests/contact_rim).
   {
     const double disk = M_PI * l0 * l0 / 4.;
     std::cout << "footprint " << sci(s.footprint / disk, 3)
@@ -216,8 +217,9 @@ main()
     ok &= check("bonded bases within the disk's z extent",
                 s.near_side >= -l0 / 2 && s.far_side <= l0 / 2
                   && s.near_side < s.far_side);
-    ok &= check("contact area: the flat part, within 15% of the disk",
-                std::abs(s.contact / disk - 1.) < 0.15);
+    ok &= check("contact area: the flat part, inscribed, within 2% of the "
+                "disk",
+                s.contact <= disk && s.contact > 0.98 * disk);
   }
 
   std::cout << (ok ? "all checks passed" : "SOME CHECKS FAILED") << std::endl;

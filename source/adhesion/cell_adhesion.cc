@@ -34,7 +34,9 @@ namespace cellfront
                                   kinetics,
                                   *wall,
                                   units,
-                                  parameters.load_radius_um * 1e-6);
+                                  parameters.load_radius_um * 1e-6,
+                                  parameters.lattice_rotation_deg * M_PI
+                                    / 180.);
         }
     }
 

@@ -50,6 +50,15 @@ namespace cellfront
                     "sphere. 2D: must be 0.",
                     this->prm,
                     Patterns::Double(0, 100));
+      add_parameter("microvillus lattice rotation",
+                    lattice_rotation_deg,
+                    "3D: turn the microvilli's lattice (the spherical "
+                    "Fibonacci lattice from the centroid) about the floor's "
+                    "normal through the centroid by this angle [deg]: "
+                    "another placement at the same density, for the spread "
+                    "of a result over placements. 2D: must be 0.",
+                    this->prm,
+                    Patterns::Double(-360, 360));
       add_parameter("microvillus load radius",
                     load_radius_um,
                     "3D: a bonded microvillus passes its force to the "
@@ -166,7 +175,8 @@ namespace cellfront
                                 const BondKinetics    &kinetics,
                                 const LigandWall<dim> &wall,
                                 const Units           &units,
-                                const double           load_radius_m)
+                                const double           load_radius_m,
+                                const double           lattice_rotation)
       : kinetics(kinetics)
       , wall(wall)
       , units(units)
@@ -179,6 +189,7 @@ namespace cellfront
         {
           // Equal reference arc spacing; the first microvillus half a
           // spacing after marker 0.
+          (void)lattice_rotation;
           double perimeter = 0;
           for (unsigned int k = 0; k < membrane.n_markers(); ++k)
             perimeter += membrane.reference_length(k);
@@ -201,7 +212,8 @@ namespace cellfront
         {
           (void)depth_spacing_m;
           force_unit = units.stress_scale * metres() * metres();
-          for (const auto &site : front::evenly_spread_points(membrane, n))
+          for (const auto &site :
+               front::evenly_spread_points(membrane, n, lattice_rotation))
             microvilli.push_back(Microvillus{site});
         }
       form_bonds(membrane);

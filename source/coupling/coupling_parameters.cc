@@ -49,7 +49,8 @@ namespace cellfront
                     "over 2 h_e on each side. sharp distance: the exact "
                     "inside/outside test at each quadrature point. poisson: "
                     "the paper's construction (Tryggvason), lap I = div G "
-                    "with G = -sum_l D(x - x_l) n_l ds_l over the segments, "
+                    "with G = -sum_l D(x - x_l) n_l ds_l over the segments "
+                    "(in 3D the triangles), "
                     "solved for a Q1 field each step and clipped to [0, 1].",
                     this->prm,
                     Patterns::Selection(

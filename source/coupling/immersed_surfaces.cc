@@ -38,6 +38,14 @@ namespace cellfront
 
 
 
+    std::shared_ptr<const DeltaKernel>
+    ImmersedSurfaces::kernel() const
+    {
+      return create_delta_kernel(parameters.kernel);
+    }
+
+
+
     void
     ImmersedSurfaces::set_all_markers(const std::vector<Point<3>> &x)
     {

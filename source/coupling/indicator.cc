@@ -26,14 +26,8 @@ namespace cellfront
       if (name == "sharp distance")
         return std::make_unique<DistanceIndicator<dim>>(*setup.triangulation,
                                                         0.);
-      if constexpr (dim == 2)
-        if (name == "poisson")
-          return std::make_unique<PoissonIndicator<dim>>(setup);
-      AssertThrow(name != "poisson",
-                  dealii::ExcMessage(
-                    "front coupling/indicator = poisson is 2D only; with "
-                    "dimension = 3 it must be smoothed distance or sharp "
-                    "distance."));
+      if (name == "poisson")
+        return std::make_unique<PoissonIndicator<dim>>(setup);
       AssertThrow(false,
                   dealii::ExcMessage("front coupling/indicator: unknown '"
                                      + name + "'; the choices are "

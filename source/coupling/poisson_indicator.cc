@@ -52,20 +52,27 @@ namespace cellfront
       IndexSet       relevant;
       DoFTools::extract_locally_relevant_dofs(dofs, relevant);
 
-      // I = 0 on the walls (and the inlet and outlet unless periodic).
+      // I = 0 on the walls, and on the inlet, outlet (and in 3D front and
+      // back) unless periodic; Dirichlet first, periodicity after (step-45).
+      const auto &periodic = setup.periodic_directions;
       constraints.clear();
       constraints.reinit(relevant);
       DoFTools::make_hanging_node_constraints(dofs, constraints);
       for (const types::boundary_id id :
            setup.triangulation->get_boundary_ids())
-        if (!(setup.periodic_in_x && id < 2))
+        if (std::find(periodic.begin(), periodic.end(), id / 2)
+            == periodic.end())
           VectorTools::interpolate_boundary_values(
             dofs,
             id,
             Functions::ZeroFunction<dim>(),
             constraints);
-      if (setup.periodic_in_x)
-        DoFTools::make_periodicity_constraints(dofs, 0, 1, 0, constraints);
+      for (const unsigned int d : periodic)
+        DoFTools::make_periodicity_constraints(dofs,
+                                               2 * d,
+                                               2 * d + 1,
+                                               d,
+                                               constraints);
       constraints.close();
 
       TrilinosWrappers::SparsityPattern sp(owned, owned, relevant, comm);
@@ -108,22 +115,12 @@ namespace cellfront
 
     template <int dim>
     void
-    PoissonIndicator<dim>::solve(
-      const std::vector<const front::Front<dim> *> &fronts,
-      TrilinosWrappers::MPI::Vector                &field)
+    PoissonIndicator<dim>::solve(const std::vector<Point<dim>>     &x,
+                                 const std::vector<Tensor<1, dim>> &G,
+                                 TrilinosWrappers::MPI::Vector     &field)
     {
-      const MPI_Comm comm  = dofs.get_communicator();
-      const IndexSet owned = dofs.locally_owned_dofs();
-      // Segment midpoints carry G_l = -n_l ds_l (n outward).
-      std::vector<Point<dim>>     x;
-      std::vector<Tensor<1, dim>> G;
-      for (const auto *f : fronts)
-        for (unsigned int k = 0; k < f->n_markers(); ++k)
-          {
-            const Tensor<1, dim> s = f->segment(k);
-            x.push_back(f->positions()[k] + 0.5 * s);
-            G.push_back(Tensor<1, dim>({-s[1], s[0]}));
-          }
+      const MPI_Comm                comm  = dofs.get_communicator();
+      const IndexSet                owned = dofs.locally_owned_dofs();
       TrilinosWrappers::MPI::Vector rhs(owned, comm), solution(owned, comm);
       if (!x.empty())
         {
@@ -155,15 +152,46 @@ namespace cellfront
     {
       if (!space_valid)
         setup_space();
-      std::vector<const front::Front<dim> *> membranes, nuclei;
+      // The front's pieces carry G_l = -n_l dA_l (n outward) at their
+      // midpoints: segments in 2D, triangles (at their centroids) in 3D.
+      std::vector<Point<dim>>     x_membrane, x_nucleus;
+      std::vector<Tensor<1, dim>> G_membrane, G_nucleus;
       for (const auto &c : cells)
-        {
-          membranes.push_back(&c.membrane);
-          if (c.nucleus)
-            nuclei.push_back(&*c.nucleus);
-        }
-      solve(membranes, cytoplasm_field);
-      solve(nuclei, nucleus_field);
+        if constexpr (dim == 2)
+          {
+            const auto add = [](const front::Front<2>     &f,
+                                std::vector<Point<2>>     &x,
+                                std::vector<Tensor<1, 2>> &G) {
+              for (unsigned int k = 0; k < f.n_markers(); ++k)
+                {
+                  const Tensor<1, 2> s = f.segment(k);
+                  x.push_back(f.positions()[k] + 0.5 * s);
+                  G.push_back(Tensor<1, 2>({-s[1], s[0]}));
+                }
+            };
+            add(c.membrane, x_membrane, G_membrane);
+            if (c.nucleus)
+              add(*c.nucleus, x_nucleus, G_nucleus);
+          }
+        else
+          {
+            const auto add = [](const front::TriangulatedSurface &f,
+                                std::vector<Point<3>>            &x,
+                                std::vector<Tensor<1, 3>>        &G) {
+              const auto &y = f.positions();
+              for (unsigned int t = 0; t < f.n_triangles(); ++t)
+                {
+                  const auto &v = f.connectivity()[t];
+                  x.push_back(Point<3>((y[v[0]] + y[v[1]] + y[v[2]]) / 3.));
+                  G.push_back(-f.area_normal(t));
+                }
+            };
+            add(c.membrane, x_membrane, G_membrane);
+            if (c.nucleus)
+              add(c.nucleus->membrane, x_nucleus, G_nucleus);
+          }
+      solve(x_membrane, G_membrane, cytoplasm_field);
+      solve(x_nucleus, G_nucleus, nucleus_field);
     }
 
 
@@ -180,34 +208,39 @@ namespace cellfront
                         "since the mesh changed."));
       cytoplasm.assign(points.size(), 0.);
       nucleus.assign(points.size(), 0.);
-      // Bilinear interpolation of the Q1 fields on the (axis-parallel,
-      // rectangular) channel cells.
+      // d-linear interpolation of the Q1 fields on the (axis-parallel,
+      // box-shaped) channel cells; vertex v sits at the corner whose
+      // coordinate d is the upper one where bit d of v is set.
       const typename DoFHandler<dim>::active_cell_iterator c(
         &tria_cell->get_triangulation(),
         tria_cell->level(),
         tria_cell->index(),
         &dofs);
-      const Point<dim> lo = c->vertex(0), hi = c->vertex(3);
-      double           vc[4], vn[4];
-      for (unsigned int v = 0; v < 4; ++v)
+      constexpr unsigned int n_vertices = GeometryInfo<dim>::vertices_per_cell;
+      const Point<dim>       lo = c->vertex(0), hi = c->vertex(n_vertices - 1);
+      double                 vc[n_vertices], vn[n_vertices];
+      for (unsigned int v = 0; v < n_vertices; ++v)
         {
           vc[v] = cytoplasm_field(c->vertex_dof_index(v, 0));
           vn[v] = nucleus_field(c->vertex_dof_index(v, 0));
         }
       for (unsigned int q = 0; q < points.size(); ++q)
         {
-          const double x = (points[q][0] - lo[0]) / (hi[0] - lo[0]);
-          const double y = (points[q][1] - lo[1]) / (hi[1] - lo[1]);
-          const double N[4]
-            = {(1 - x) * (1 - y), x * (1 - y), (1 - x) * y, x * y};
-          for (unsigned int v = 0; v < 4; ++v)
+          double xi[dim];
+          for (unsigned int d = 0; d < dim; ++d)
+            xi[d] = (points[q][d] - lo[d]) / (hi[d] - lo[d]);
+          for (unsigned int v = 0; v < n_vertices; ++v)
             {
-              cytoplasm[q] += N[v] * vc[v];
-              nucleus[q] += N[v] * vn[v];
+              double N = 1;
+              for (unsigned int d = 0; d < dim; ++d)
+                N *= (v >> d) & 1 ? xi[d] : 1. - xi[d];
+              cytoplasm[q] += N * vc[v];
+              nucleus[q] += N * vn[v];
             }
         }
     }
 
     template class PoissonIndicator<2>;
+    template class PoissonIndicator<3>;
   } // namespace coupling
 } // namespace cellfront

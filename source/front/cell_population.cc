@@ -76,6 +76,17 @@ namespace cellfront
                     "[um or -], in (0, 2R).",
                     this->prm,
                     Patterns::Double(0));
+      add_parameter(
+        "conforming contact rim",
+        conforming_rim,
+        "3D, truncated sphere: move the vertices next to the contact "
+        "disk's rim onto it, so that the rim is a chain of edges (the flat "
+        "part's area off by O(h^2), and which microvilli lie on the disk "
+        "hardly depends on the subdivisions; doc/detachment_3d.md, \"A rim that "
+        "conforms\"). false: the plain cut of the icosphere (the flat part "
+        "is what lies below the plane, off by O(h); the 3D runs before "
+        "2026-12-20).",
+        this->prm);
       add_parameter("flat height",
                     flat_height,
                     "Height of the flat bottom above the wall [um or -]; "
@@ -452,7 +463,8 @@ namespace cellfront
                                                   radius / L,
                                                   contact_chord / L,
                                                   flat_height / L,
-                                                  surface_subdivisions),
+                                                  surface_subdivisions,
+                                                  conforming_rim),
                                   law,
                                   kappa));
             }

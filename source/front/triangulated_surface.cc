@@ -282,7 +282,8 @@ namespace cellfront
 
     std::vector<SurfacePoint>
     evenly_spread_points(const TriangulatedSurface &surface,
-                         const unsigned int         count)
+                         const unsigned int         count,
+                         const double               rotation)
     {
       const Point<3>            c = surface.centroid();
       const auto               &x = surface.positions();
@@ -292,10 +293,13 @@ namespace cellfront
       for (unsigned int i = 0; i < count; ++i)
         {
           // Equal-area bands in z, golden-angle steps in azimuth.
-          const double       z   = 1. - (2. * i + 1.) / count;
-          const double       rho = std::sqrt(std::max(0., 1. - z * z));
+          const double       z      = 1. - (2. * i + 1.) / count;
+          const double       rho    = std::sqrt(std::max(0., 1. - z * z));
+          const double       across = rho * std::cos(golden * i);
           const Tensor<1, 3> d(
-            {rho * std::cos(golden * i), rho * std::sin(golden * i), z});
+            {across * std::cos(rotation) + z * std::sin(rotation),
+             rho * std::sin(golden * i),
+             z * std::cos(rotation) - across * std::sin(rotation)});
           // The triangle the ray c + s d (s > 0) crosses: Moller-Trumbore,
           // the nearest hit with barycentric weights in [0, 1] (to
           // round-off at shared edges).
@@ -341,19 +345,139 @@ namespace cellfront
                     const double       radius,
                     const double       contact_diameter,
                     const double       plane_height,
-                    const unsigned int subdivisions)
+                    const unsigned int subdivisions,
+                    const bool         conforming_rim)
     {
       AssertThrow(contact_diameter >= 0 && contact_diameter < 2. * radius,
                   ExcMessage("the contact diameter must lie in [0, 2 R)."));
-      const double above = std::sqrt(
-        radius * radius - 0.25 * contact_diameter * contact_diameter);
+      const double          rim   = 0.5 * contact_diameter;
+      const double          above = std::sqrt(radius * radius - rim * rim);
       const Point<3>        c(center[0], plane_height + above, center[2]);
       TriangulatedSurface   s = icosphere(c, radius, subdivisions);
       std::vector<Point<3>> x = s.positions();
+      if (conforming_rim && rim > 0)
+        {
+          // Polar angle from the bottom pole; the rim's is asin(rim / R).
+          const double rim_angle = std::asin(rim / radius);
+          const auto   polar     = [&](const Point<3> &y) {
+            return std::acos(std::clamp((c[1] - y[1]) / radius, -1., 1.));
+          };
+          // The point of the rim on y's meridian.
+          const auto on_rim = [&](const Point<3> &y) {
+            const double dx = y[0] - c[0], dz = y[2] - c[2];
+            const double r = std::sqrt(dx * dx + dz * dz);
+            return Point<3>(c[0] + rim * dx / r,
+                            plane_height,
+                            c[2] + rim * dz / r);
+          };
+          // Per vertex its edges' other ends (each twice) and its
+          // triangles' other two vertices.
+          std::vector<std::vector<unsigned int>> neighbours(x.size());
+          std::vector<std::vector<std::array<unsigned int, 2>>> opposite(
+            x.size());
+          for (const auto &t : s.connectivity())
+            for (unsigned int k = 0; k < 3; ++k)
+              {
+                neighbours[t[k]].push_back(t[(k + 1) % 3]);
+                neighbours[t[(k + 1) % 3]].push_back(t[k]);
+                opposite[t[k]].push_back({{t[(k + 1) % 3], t[(k + 2) % 3]}});
+              }
+          // Candidates within half their longest edge of the rim, nearest
+          // first.
+          std::vector<std::pair<double, unsigned int>> candidates;
+          for (unsigned int v = 0; v < x.size(); ++v)
+            {
+              double longest = 0;
+              for (const unsigned int w : neighbours[v])
+                longest = std::max(longest, x[v].distance(x[w]));
+              const double gap = radius * std::abs(polar(x[v]) - rim_angle);
+              if (gap < 0.5 * longest)
+                candidates.emplace_back(gap, v);
+            }
+          std::sort(candidates.begin(), candidates.end());
+          const unsigned int          smoothing_passes = 10;
+          const std::vector<Point<3>> sphere           = x;
+          std::vector<bool>           moved(x.size(), false);
+          for (const auto &[gap, v] : candidates)
+            {
+              (void)gap;
+              const Point<3> target = on_rim(sphere[v]);
+              bool           free   = true;
+              for (const unsigned int w : neighbours[v])
+                if (moved[w]
+                    && target.distance(x[w])
+                         < sphere[v].distance(sphere[w]) / 3.)
+                  free = false;
+              // Three vertices on the rim would make a sliver.
+              for (const auto &[a, b] : opposite[v])
+                if (moved[a] && moved[b])
+                  free = false;
+              if (free)
+                x[v] = target, moved[v] = true;
+            }
+          // The moves leave short edges next to the rim; a few damped
+          // Laplacian passes on the sphere even them out, the rim's vertices
+          // kept on the rim and the others on their side of it.
+          for (unsigned int pass = 0; pass < smoothing_passes; ++pass)
+            {
+              std::vector<Point<3>> next = x;
+              for (unsigned int v = 0; v < x.size(); ++v)
+                {
+                  Tensor<1, 3> mean;
+                  for (const unsigned int w : neighbours[v])
+                    mean += x[w] - x[v];
+                  Point<3> y = x[v] + 0.5 / neighbours[v].size() * mean;
+                  if (moved[v])
+                    y = on_rim(y);
+                  else
+                    {
+                      y = c + radius / (y - c).norm() * (y - c);
+                      if ((polar(y) - rim_angle) * (polar(x[v]) - rim_angle)
+                          <= 0)
+                        y = x[v];
+                    }
+                  next[v] = y;
+                }
+              x = std::move(next);
+            }
+        }
       for (auto &y : x)
         y[1] = std::max(y[1], plane_height);
       s.set_positions(x);
+      AssertThrow(!conforming_rim
+                    || triangles_across_rim(s, c, rim, plane_height) == 0,
+                  ExcMessage("sphere_on_plane: the rim of the contact disk "
+                             "could not be made to conform to the "
+                             "triangulation at these subdivisions; use "
+                             "another number of them or the plain cut."));
       return s;
+    }
+
+
+
+    unsigned int
+    triangles_across_rim(const TriangulatedSurface &surface,
+                         const Point<3>            &center,
+                         const double               rim_radius,
+                         const double               plane_height)
+    {
+      const auto  &x   = surface.positions();
+      const double tol = 1e-9 * std::max(rim_radius, 1e-300);
+      unsigned int n   = 0;
+      for (const auto &t : surface.connectivity())
+        {
+          bool inside = false, off = false;
+          for (const unsigned int v : t)
+            {
+              const double dx = x[v][0] - center[0], dz = x[v][2] - center[2];
+              if (x[v][1] > plane_height + tol)
+                off = true;
+              else if (std::sqrt(dx * dx + dz * dz) < rim_radius - tol)
+                inside = true;
+            }
+          n += inside && off;
+        }
+      return n;
     }
 
 

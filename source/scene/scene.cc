@@ -250,8 +250,9 @@ namespace cellfront
           setup.kernel            = kernel;
           setup.kernel_width      = kernel_width;
           setup.quadrature_points = scene.coupling_parameters.quadrature_points;
-          setup.periodic_in_x     = scene.boundary_conditions.periodic_in_x();
-          indicator               = coupling::create_indicator<dim>(
+          setup.periodic_directions
+            = scene.boundary_conditions.periodic_directions();
+          indicator = coupling::create_indicator<dim>(
             scene.coupling_parameters.indicator,
             setup);
         };
@@ -300,7 +301,9 @@ namespace cellfront
                 surfaces->spread_forces(constraints, rhs);
               });
             make_adhesion(surfaces->cells());
-            attach_material(surfaces->support_radius(), nullptr, 0.);
+            attach_material(surfaces->support_radius(),
+                            surfaces->kernel(),
+                            surfaces->kernel_width());
             make_band(surfaces->support_radius());
             if (band)
               band->fit(triangulation, surfaces->cells());

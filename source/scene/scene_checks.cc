@@ -270,6 +270,9 @@ namespace cellfront
       AssertThrow(dim == 3 || adhesion_parameters.load_radius_um == 0.,
                   ExcMessage("adhesion/microvillus load radius is 3D only; in "
                              "2D it must be 0."));
+      AssertThrow(dim == 3 || adhesion_parameters.lattice_rotation_deg == 0.,
+                  ExcMessage("adhesion/microvillus lattice rotation is 3D "
+                             "only; in 2D it must be 0."));
       AssertThrow(dim == 3 || adhesion_parameters.microvillus_density == 0.,
                   ExcMessage("adhesion/microvillus density is 3D only; in 2D "
                              "it must be 0 (give the number of microvilli and "
@@ -287,17 +290,6 @@ namespace cellfront
                         || !coupling_parameters.semi_implicit_bonds,
                       ExcMessage("front coupling/semi-implicit bonds is 2D "
                                  "only; with dimension = 3 it must be false."));
-          AssertThrow(coupling_parameters.indicator != "poisson"
-                        || (c.cytoplasm_density
-                              == material.constant_density()
-                                   * units.density_scale
-                            && c.cytoplasm_viscosity
-                                 == material.constant_viscosity()
-                                      * units.viscosity_scale),
-                      ExcMessage("front coupling/indicator = poisson is 2D "
-                                 "only; with dimension = 3 and cells whose "
-                                 "cytoplasm differs from the plasma it must "
-                                 "be smoothed distance or sharp distance."));
           AssertThrow(coupling_parameters.membrane_force
                         == coupling::CouplingParameters::explicit_force,
                       ExcMessage("front coupling/membrane force = "

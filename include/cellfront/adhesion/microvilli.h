@@ -51,6 +51,9 @@ namespace cellfront
       /// 3D: radius [um] over which a bonded microvillus passes its force to
       /// the membrane; 0: a point force on its triangle.
       double load_radius_um = 0.;
+      /// 3D: turn of the microvilli's lattice about the floor's normal
+      /// [deg].
+      double lattice_rotation_deg = 0.;
 
     private:
       std::string spring_form           = "paper";
@@ -135,7 +138,8 @@ namespace cellfront
     public:
       using Membrane = MembraneOf<dim>;
 
-      /// `depth_spacing_m`: 2D only (0: the arc spacing). `load_radius_m`:
+      /// `depth_spacing_m`: 2D only (0: the arc spacing). `lattice_rotation`
+      /// [rad]: 3D only, front::evenly_spread_points(). `load_radius_m`:
       /// 3D only (0: a point force on the base's triangle).
       Microvilli(const Membrane        &membrane,
                  const unsigned int     n_microvilli,
@@ -143,7 +147,8 @@ namespace cellfront
                  const BondKinetics    &kinetics,
                  const LigandWall<dim> &wall,
                  const Units           &units,
-                 const double           load_radius_m = 0.);
+                 const double           load_radius_m    = 0.,
+                 const double           lattice_rotation = 0.);
 
       /// Form new clusters where tips reach the wall (at the current
       /// membrane positions).

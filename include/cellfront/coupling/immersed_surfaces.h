@@ -137,6 +137,16 @@ namespace cellfront
       {
         return coupling->support_radius();
       }
+      /// Kernel width parameter h_e (solver units).
+      double
+      kernel_width() const
+      {
+        return coupling->kernel_width();
+      }
+      /// The kernel that spreads and interpolates (for the Poisson
+      /// indicator).
+      std::shared_ptr<const DeltaKernel>
+      kernel() const;
 
       /// Read or write the vertices of every membrane and the work done so
       /// far, for a checkpoint (cellfront/core/archive.h); the references

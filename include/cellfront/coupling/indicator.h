@@ -61,7 +61,8 @@ namespace cellfront
       std::shared_ptr<const DeltaKernel> kernel;
       double                             kernel_width      = 0.;
       unsigned int                       quadrature_points = 4;
-      bool                               periodic_in_x     = false;
+      /// The channel's periodic directions (sides 2 d and 2 d + 1).
+      std::vector<unsigned int> periodic_directions;
     };
 
     /// The names create_indicator() knows, as a Patterns::Selection string.

@@ -19,10 +19,11 @@ namespace cellfront
   {
     /**
      * The paper's construction (Tryggvason et al.): lap I = div G with
-     * G = -sum_l D(x - x_l) n_l ds_l over the front segments, solved for a
+     * G = -sum_l D(x - x_l) n_l dA_l over the front's pieces (segments at
+     * their midpoints in 2D, triangles at their centroids in 3D), solved for a
      * Q1 field on the flow's mesh at every update() (CG with AMG; matrix and
      * preconditioner are rebuilt only when the mesh changes) and clipped to
-     * [0, 1]. I = 0 on the walls, and on inlet and outlet unless periodic.
+     * [0, 1]. I = 0 on the walls, and on the other sides unless periodic.
      */
     template <int dim>
     class PoissonIndicator : public Indicator<dim>
@@ -46,9 +47,11 @@ namespace cellfront
     private:
       void
       setup_space();
+      /// The field of the pieces at x carrying G (none: I = 0).
       void
-      solve(const std::vector<const front::Front<dim> *> &fronts,
-            dealii::TrilinosWrappers::MPI::Vector        &field);
+      solve(const std::vector<dealii::Point<dim>>     &x,
+            const std::vector<dealii::Tensor<1, dim>> &G,
+            dealii::TrilinosWrappers::MPI::Vector     &field);
 
       const IndicatorSetup<dim>                 setup;
       bool                                      space_valid = false;

@@ -158,6 +158,7 @@ namespace cellfront
       unsigned int                     surface_subdivisions = 3;
       double                           contact_chord        = 6.5;
       double                           flat_height          = 0.6;
+      bool                             conforming_rim       = true;
       bool                             nucleus              = false;
       double                           nucleus_fraction     = 0.44;
       double                           membrane_stiffness   = 250.;

@@ -109,12 +109,33 @@ namespace cellfront
     /// contact is a disk of diameter `contact_diameter` < 2 radius; the
     /// center lies at height sqrt(radius^2 - contact_diameter^2 / 4) above
     /// the plane, above the point `(x, z)` of `center` (whose y is ignored).
+    ///
+    /// `conforming_rim`: before the cut, the icosphere's vertices within
+    /// half an edge of the disk's rim are moved along their meridian onto
+    /// it (the nearest first, never two ends of one edge that would fall
+    /// within a third of that edge of each other), so that the rim is a
+    /// chain of edges and no triangle straddles it: the flat part is then a
+    /// polygon inscribed in the disk, its area off by O(h^2) instead of the
+    /// O(h) of the plain cut, and which sites lie on it no longer depends on
+    /// the vertices (doc/detachment_3d.md, "A rim that conforms").
     TriangulatedSurface
     sphere_on_plane(const dealii::Point<3> &center,
                     const double            radius,
                     const double            contact_diameter,
                     const double            plane_height,
-                    const unsigned int      subdivisions);
+                    const unsigned int      subdivisions,
+                    const bool              conforming_rim = true);
+
+    /// Triangles of a surface cut flat at height `plane_height` that
+    /// straddle the rim of the flat part: a vertex on the plane strictly
+    /// inside the disk of radius `rim_radius` about (x, z) = (center[0],
+    /// center[2]) and a vertex above the plane (relative tolerance
+    /// 1e-9 of the radius).
+    unsigned int
+    triangles_across_rim(const TriangulatedSurface &surface,
+                         const dealii::Point<3>    &center,
+                         const double               rim_radius,
+                         const double               plane_height);
 
     /**
      * Shape measures of a capsule in shear, from the enclosed volume's
@@ -173,11 +194,14 @@ namespace cellfront
      * centroid, each carried to the triangle that its ray crosses. The 3D
      * microvilli sit there. Their density matching the 2D default (100
      * microvilli on the perimeter 2 pi R at depth spacing 11 um, 0.223 per
-     * um^2) is 118 microvilli on a sphere of R = 6.5 um.
+     * um^2) is 118 microvilli on a sphere of R = 6.5 um. `rotation`
+     * [rad] turns the lattice about the y axis (the floor's normal) through
+     * the centroid: another placement of the same density.
      */
     std::vector<SurfacePoint>
     evenly_spread_points(const TriangulatedSurface &surface,
-                         const unsigned int         count);
+                         const unsigned int         count,
+                         const double               rotation = 0.);
 
     /**
      * The reference state of a membrane: per triangle, its reference area
