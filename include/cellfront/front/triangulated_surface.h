@@ -112,9 +112,11 @@ namespace cellfront
     ///
     /// `conforming_rim`: before the cut, the icosphere's vertices within
     /// half an edge of the disk's rim are moved along their meridian onto
-    /// it (the nearest first, never two ends of one edge that would fall
-    /// within a third of that edge of each other), so that the rim is a
-    /// chain of edges and no triangle straddles it: the flat part is then a
+    /// it (the nearest first; not one that would fall within a third of an
+    /// edge of a neighbour already moved, nor the third vertex of a
+    /// triangle on the rim), then smoothed by ten damped Laplacian passes
+    /// on the sphere, so that the rim is a chain of edges and no triangle
+    /// straddles it (checked; it throws otherwise): the flat part is then a
     /// polygon inscribed in the disk, its area off by O(h^2) instead of the
     /// O(h) of the plain cut, and which sites lie on it no longer depends on
     /// the vertices (doc/detachment_3d.md, "A rim that conforms").
