@@ -11,6 +11,7 @@
 #include <cellfront/front/triangulated_surface.h>
 
 #include <cmath>
+#include <exception>
 #include <vector>
 
 #include "tests.h"
@@ -74,6 +75,16 @@ namespace
           a += s.area_normal(t).norm();
       }
     return a;
+  }
+
+  double
+  mean_edge_length(const front::TriangulatedSurface &s)
+  {
+    double sum = 0;
+    for (const auto &t : s.connectivity())
+      for (unsigned int k = 0; k < 3; ++k)
+        sum += s.positions()[t[k]].distance(s.positions()[t[(k + 1) % 3]]);
+    return sum / (3. * s.n_triangles());
   }
 
   double
@@ -195,22 +206,50 @@ main()
                   rate_volume > 1.8 && rate_volume < 2.2);
     }
 
-  // 2. Other contact diameters: the rim conforms at every subdivisions.
-  unsigned int straddling = 0;
+  // 2. Other contact diameters. Where the disk's radius is at least a mean
+  //    edge the rim conforms, the vertices are finite and the volume is the
+  //    truncated sphere's to the second-order error above (under 5% from 2
+  //    subdivisions on). A smaller disk cannot be fitted without slivers:
+  //    the construction must then refuse with a message, not return a
+  //    surface (an earlier version moved the bottom pole, which has no
+  //    meridian, and returned non-finite vertices that no other check saw).
+  unsigned int straddling = 0, refused = 0, wrongly_refused = 0, bad_volume = 0;
   for (const double rim : {0.15, 0.3, 0.7, 0.9})
     for (unsigned int sub = 1; sub <= 5; ++sub)
       {
-        const Cut  cut{rim, 0.1};
-        const auto s
-          = front::sphere_on_plane(Point<3>(), 1., 2. * rim, cut.plane, sub);
-        straddling += front::triangles_across_rim(s,
-                                                  cut.sphere_centre(),
-                                                  rim,
-                                                  cut.plane);
+        const Cut    cut{rim, 0.1};
+        const double mean_edge
+          = mean_edge_length(front::icosphere(Point<3>(), 1., sub));
+        try
+          {
+            const auto s = front::sphere_on_plane(Point<3>(),
+                                                  1.,
+                                                  2. * rim,
+                                                  cut.plane,
+                                                  sub);
+            straddling += front::triangles_across_rim(s,
+                                                      cut.sphere_centre(),
+                                                      rim,
+                                                      cut.plane);
+            const double volume_error
+              = std::abs(s.volume() / cut.volume() - 1.);
+            bad_volume += !(volume_error < (sub == 1 ? 0.2 : 0.05));
+          }
+        catch (const std::exception &)
+          {
+            ++refused;
+            wrongly_refused += rim >= mean_edge;
+          }
       }
+  std::cout << "l0 = 0.3, 0.6, 1.4, 1.8 R at 1 to 5 subdivisions: refused "
+            << refused << " of 20 (disk radius below a mean edge)" << std::endl;
   ok &= check("l0 = 0.3, 0.6, 1.4, 1.8 R at 1 to 5 subdivisions: no "
               "triangle across the rim",
               straddling == 0);
+  ok &= check("the volume within 5% (20% at 1 subdivision) wherever built",
+              bad_volume == 0);
+  ok &= check("refused only where the disk's radius is below a mean edge",
+              wrongly_refused == 0);
 
   // 3. The scene's 118 microvilli: the sites on the disk, for the lattice
   //    as it is and turned about the floor's normal (adhesion/microvillus

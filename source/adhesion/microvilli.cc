@@ -204,8 +204,9 @@ namespace cellfront
               const double s = (j + 0.5) * spacing;
               while (s > s0 + membrane.reference_length(k))
                 s0 += membrane.reference_length(k++);
-              microvilli.push_back(Microvillus{
-                ArcPoint{k, (s - s0) / membrane.reference_length(k)}});
+              Microvillus mv;
+              mv.site = ArcPoint{k, (s - s0) / membrane.reference_length(k)};
+              microvilli.push_back(mv);
             }
         }
       else
@@ -214,7 +215,11 @@ namespace cellfront
           force_unit = units.stress_scale * metres() * metres();
           for (const auto &site :
                front::evenly_spread_points(membrane, n, lattice_rotation))
-            microvilli.push_back(Microvillus{site});
+            {
+              Microvillus mv;
+              mv.site = site;
+              microvilli.push_back(mv);
+            }
         }
       form_bonds(membrane);
       n_formed = 0; // count only those formed after the start

@@ -20,6 +20,7 @@ namespace cellfront
                                        const double              finest_cell)
       : cell_list(std::move(cells))
       , parameters(parameters)
+      , delta_kernel(create_delta_kernel(parameters.kernel))
       // The kernel width as ImmersedFronts: h_e = factor h / degree.
       , coupling(std::make_unique<DeltaCoupling<3>>(
           velocity_dofs,
@@ -28,20 +29,12 @@ namespace cellfront
             DeltaCoupling<3>::Method::point_evaluation,
           parameters.kernel_width_factor * finest_cell / degree,
           parameters.quadrature_points,
-          create_delta_kernel(parameters.kernel)))
+          delta_kernel))
     {
       AssertThrow(parameters.membrane_force
                     == CouplingParameters::explicit_force,
                   ExcMessage("front coupling/membrane force = semi-implicit "
                              "is 2D only; in 3D it must be explicit."));
-    }
-
-
-
-    std::shared_ptr<const DeltaKernel>
-    ImmersedSurfaces::kernel() const
-    {
-      return create_delta_kernel(parameters.kernel);
     }
 
 

@@ -383,7 +383,8 @@ namespace cellfront
                 opposite[t[k]].push_back({{t[(k + 1) % 3], t[(k + 2) % 3]}});
               }
           // Candidates within half their longest edge of the rim, nearest
-          // first.
+          // first. The bottom pole has no meridian to move along (on_rim()
+          // would divide by zero): it stays, inside the disk.
           std::vector<std::pair<double, unsigned int>> candidates;
           for (unsigned int v = 0; v < x.size(); ++v)
             {
@@ -391,7 +392,9 @@ namespace cellfront
               for (const unsigned int w : neighbours[v])
                 longest = std::max(longest, x[v].distance(x[w]));
               const double gap = radius * std::abs(polar(x[v]) - rim_angle);
-              if (gap < 0.5 * longest)
+              const double off_axis
+                = std::hypot(x[v][0] - c[0], x[v][2] - c[2]);
+              if (gap < 0.5 * longest && off_axis > 1e-9 * radius)
                 candidates.emplace_back(gap, v);
             }
           std::sort(candidates.begin(), candidates.end());
@@ -442,7 +445,13 @@ namespace cellfront
             }
         }
       for (auto &y : x)
-        y[1] = std::max(y[1], plane_height);
+        {
+          AssertThrow(std::isfinite(y[0]) && std::isfinite(y[1])
+                        && std::isfinite(y[2]),
+                      ExcMessage("sphere_on_plane: a vertex became "
+                                 "non-finite while the rim was fitted."));
+          y[1] = std::max(y[1], plane_height);
+        }
       s.set_positions(x);
       AssertThrow(!conforming_rim
                     || triangles_across_rim(s, c, rim, plane_height) == 0,

@@ -279,7 +279,6 @@ namespace cellfront
                              "the depth spacing)."));
       if (dim == 3 && !cell_population.empty())
         {
-          const auto &c = cell_population;
           AssertThrow(adhesion_parameters.depth_spacing_um == 0.,
                       ExcMessage("adhesion/depth spacing = "
                                  + str(adhesion_parameters.depth_spacing_um)

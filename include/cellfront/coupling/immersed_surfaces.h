@@ -143,10 +143,13 @@ namespace cellfront
       {
         return coupling->kernel_width();
       }
-      /// The kernel that spreads and interpolates (for the Poisson
-      /// indicator).
+      /// The kernel that spreads and interpolates (shared with the Poisson
+      /// indicator, so both use the same object).
       std::shared_ptr<const DeltaKernel>
-      kernel() const;
+      kernel() const
+      {
+        return delta_kernel;
+      }
 
       /// Read or write the vertices of every membrane and the work done so
       /// far, for a checkpoint (cellfront/core/archive.h); the references
@@ -182,9 +185,10 @@ namespace cellfront
       void
       set_all_markers(const std::vector<dealii::Point<3>> &x);
 
-      std::vector<front::SurfaceCell>   cell_list;
-      const CouplingParameters         &parameters;
-      std::unique_ptr<DeltaCoupling<3>> coupling;
+      std::vector<front::SurfaceCell>    cell_list;
+      const CouplingParameters          &parameters;
+      std::shared_ptr<const DeltaKernel> delta_kernel;
+      std::unique_ptr<DeltaCoupling<3>>  coupling;
 
       std::vector<dealii::Point<3>>     markers_n;
       std::vector<dealii::Tensor<1, 3>> velocity_n;

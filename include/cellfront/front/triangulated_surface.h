@@ -119,7 +119,10 @@ namespace cellfront
     /// straddles it (checked; it throws otherwise): the flat part is then a
     /// polygon inscribed in the disk, its area off by O(h^2) instead of the
     /// O(h) of the plain cut, and which sites lie on it no longer depends on
-    /// the vertices (doc/detachment_3d.md, "A rim that conforms").
+    /// the vertices (doc/detachment_3d.md, "A rim that conforms"). A disk
+    /// whose radius is below about one edge cannot be fitted so (at 1 and 2
+    /// subdivisions for l0 = 0.3 R): it throws, naming the remedy. The
+    /// bottom pole, which has no meridian, is never moved.
     TriangulatedSurface
     sphere_on_plane(const dealii::Point<3> &center,
                     const double            radius,
