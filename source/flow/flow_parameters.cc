@@ -73,6 +73,18 @@ namespace cellfront
                     "100 (doc/benchmarks/momentum_solver.md).",
                     this->prm,
                     Patterns::Integer(1, 100000));
+      add_parameter(
+        "momentum AMG operator",
+        momentum_amg_operator,
+        "The matrix the momentum AMG is built from. 'full': the momentum "
+        "matrix. 'component blocks': only its couplings of each velocity "
+        "component with itself (1/dim of the entries): ML's Galerkin "
+        "products and smoothers cost less, for a few more iterations of the "
+        "Krylov solver, which still solves the full matrix to the same "
+        "tolerance (doc/benchmarks/momentum_solver.md, 'The AMG from the "
+        "component blocks').",
+        this->prm,
+        Patterns::Selection("full|component blocks"));
       add_parameter("linear solver tolerance",
                     linear_solver_tolerance,
                     "Krylov solvers stop at this residual relative to the "
@@ -92,6 +104,8 @@ namespace cellfront
             convection_name == "explicit" ? Convection::explicit_extrapolated :
                                             Convection::semi_implicit;
         rotational = pressure_update == "rotational";
+        momentum_amg_component_blocks
+          = momentum_amg_operator == "component blocks";
       });
     }
   } // namespace flow

@@ -9,6 +9,7 @@
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/trilinos_index_access.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 
 #include <deal.II/grid/grid_tools.h>
@@ -23,7 +24,10 @@
 #include <cmath>
 #include <string>
 
+#include <Epetra_CrsMatrix.h>
+#include <Epetra_Import.h>
 #include <Epetra_MultiVector.h>
+#include <Epetra_Vector.h>
 #include <Teuchos_ParameterList.hpp>
 
 namespace cellfront
@@ -160,6 +164,11 @@ namespace cellfront
         = GridTools::minimal_cell_diameter(triangulation) / std::sqrt(1. * dim);
       momentum_matrix_valid     = false;
       momentum_background_valid = false;
+      // Its layout is momentum_matrix's (copy_component_blocks()); every
+      // rank drops it here, as building it anew is collective. The AMG built
+      // on it goes first.
+      momentum_preconditioner.clear();
+      momentum_block_matrix.reset();
       compute_momentum_null_space();
 
       setup_pressure_operators();
@@ -857,7 +866,25 @@ namespace cellfront
       // older matrix, and reusing it costs about one iteration in ten steps
       // (doc/benchmarks/momentum_solver.md).
       momentum_preconditioner.clear();
-      momentum_preconditioner_matrix.copy_from(momentum_matrix);
+      const Epetra_RowMatrix *fine_matrix = nullptr;
+      if (parameters.momentum_amg_component_blocks)
+        {
+          // A copy too, of the blocks that couple a component with itself
+          // only: 1/dim of the entries. ML's Galerkin products then cost a
+          // third in 3D, where on two ranks the exchange of their rows
+          // (ML_exchange_rows, sorting every appended row) kept the build
+          // from scaling. For a constant viscosity the two operators are
+          // spectrally equivalent (Korn's inequality), so the iterations do
+          // not grow with h; the rigid rotations stay in the near-null space
+          // (doc/benchmarks/momentum_solver.md).
+          copy_component_blocks();
+          fine_matrix = momentum_block_matrix.get();
+        }
+      else
+        {
+          momentum_preconditioner_matrix.copy_from(momentum_matrix);
+          fine_matrix = &momentum_preconditioner_matrix.trilinos_matrix();
+        }
 
       TrilinosWrappers::PreconditionAMG::AdditionalData amg;
       amg.elliptic              = true;
@@ -867,7 +894,7 @@ namespace cellfront
 
       Teuchos::ParameterList              list;
       std::unique_ptr<Epetra_MultiVector> unused_modes;
-      amg.set_parameters(list, unused_modes, momentum_preconditioner_matrix);
+      amg.set_parameters(list, unused_modes, *fine_matrix);
       list.set("null space: type", "pre-computed");
       list.set("null space: dimension", static_cast<int>(n_null_space_modes));
       list.set("null space: vectors", momentum_null_space.data());
@@ -876,8 +903,111 @@ namespace cellfront
       list.set("ML validate parameter list", false);
       list.set("coarse: max size",
                static_cast<int>(parameters.momentum_coarse_size));
-      momentum_preconditioner.initialize(momentum_preconditioner_matrix, list);
+      momentum_preconditioner.initialize(*fine_matrix, list);
       ++n_preconditioner_builds;
+    }
+
+
+
+    template <int dim>
+    void
+    NavierStokesProjection<dim>::copy_component_blocks()
+    {
+      const Epetra_CrsMatrix &A   = momentum_matrix.trilinos_matrix();
+      int                     n_a = 0, n_b = 0;
+      double                 *a_values = nullptr, *b_values = nullptr;
+      int                    *a_columns = nullptr, *b_columns = nullptr;
+      if (!momentum_block_matrix)
+        {
+          // The component of every owned dof (each lies on an owned cell),
+          // then of every column: periodicity and hanging nodes couple
+          // dofs beyond the ghost cells, so the columns' come from their
+          // owners.
+          Epetra_Vector                        owned_component(A.DomainMap());
+          std::vector<types::global_dof_index> indices(
+            fe_velocity.n_dofs_per_cell());
+          for (const auto &cell : velocity_dofs.active_cell_iterators())
+            if (cell->is_locally_owned())
+              {
+                cell->get_dof_indices(indices);
+                for (unsigned int k = 0; k < indices.size(); ++k)
+                  {
+                    const int local = A.DomainMap().LID(
+                      static_cast<TrilinosWrappers::types::int_type>(
+                        indices[k]));
+                    if (local >= 0)
+                      owned_component[local]
+                        = fe_velocity.system_to_component_index(k).first;
+                  }
+              }
+          Epetra_Vector column_component(A.ColMap());
+          if (A.Importer() != nullptr)
+            column_component.Import(owned_component, *A.Importer(), Insert);
+          else
+            column_component = owned_component;
+          const Epetra_BlockMap &rows = A.RowMap();
+          AssertThrow(rows.SameAs(A.DomainMap()), ExcInternalError());
+
+          const int        n_rows = A.NumMyRows();
+          std::vector<int> row_lengths(n_rows, 0);
+          block_entries.clear();
+          for (int r = 0; r < n_rows; ++r)
+            {
+              A.ExtractMyRowView(r, n_a, a_values, a_columns);
+              const double c = owned_component[r];
+              for (int k = 0; k < n_a; ++k)
+                if (column_component[a_columns[k]] == c)
+                  {
+                    block_entries.push_back(k);
+                    ++row_lengths[r];
+                  }
+            }
+          momentum_block_matrix
+            = std::make_unique<Epetra_CrsMatrix>(Copy,
+                                                 A.RowMap(),
+                                                 A.ColMap(),
+                                                 row_lengths.data(),
+                                                 true);
+          std::vector<int> columns;
+          for (int r = 0, e = 0; r < n_rows; ++r)
+            {
+              A.ExtractMyRowView(r, n_a, a_values, a_columns);
+              columns.resize(row_lengths[r]);
+              std::vector<double> values(row_lengths[r]);
+              for (int k = 0; k < row_lengths[r]; ++k)
+                {
+                  columns[k] = a_columns[block_entries[e + k]];
+                  values[k]  = a_values[block_entries[e + k]];
+                }
+              momentum_block_matrix->InsertMyValues(r,
+                                                    row_lengths[r],
+                                                    values.data(),
+                                                    columns.data());
+              e += row_lengths[r];
+            }
+          momentum_block_matrix->FillComplete(A.DomainMap(), A.RangeMap());
+          // FillComplete sorts each row by local column, as A's rows are:
+          // the entries must still line up.
+          for (int r = 0, e = 0; r < n_rows; e += n_b, ++r)
+            {
+              A.ExtractMyRowView(r, n_a, a_values, a_columns);
+              momentum_block_matrix->ExtractMyRowView(r,
+                                                      n_b,
+                                                      b_values,
+                                                      b_columns);
+              for (int k = 0; k < n_b; ++k)
+                AssertThrow(b_columns[k] == a_columns[block_entries[e + k]],
+                            ExcInternalError());
+            }
+          return;
+        }
+      for (int r = 0, e = 0; r < A.NumMyRows(); e += n_b, ++r)
+        {
+          A.ExtractMyRowView(r, n_a, a_values, a_columns);
+          momentum_block_matrix->ExtractMyRowView(r, n_b, b_values, b_columns);
+          for (int k = 0; k < n_b; ++k)
+            b_values[k] = a_values[block_entries[e + k]];
+        }
     }
 
 

@@ -45,6 +45,10 @@ namespace cellfront
 
       /// Rows of the momentum AMG's coarsest (directly solved) level.
       unsigned int momentum_coarse_size = 100;
+      /// 'momentum AMG operator': build the AMG from the couplings of each
+      /// velocity component with itself only.
+      std::string momentum_amg_operator         = "component blocks";
+      bool        momentum_amg_component_blocks = true;
 
       double       linear_solver_tolerance      = 1e-10;
       unsigned int linear_solver_max_iterations = 1000;

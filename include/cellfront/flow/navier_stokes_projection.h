@@ -354,6 +354,10 @@ namespace cellfront
                           const unsigned int max_iterations);
       void
       build_momentum_preconditioner();
+      /// momentum_block_matrix := the blocks of momentum_matrix that couple
+      /// a velocity component with itself (its layout made once per mesh).
+      void
+      copy_component_blocks();
       /// Near-null space of the momentum operator for the AMG: the dim
       /// translations and the rigid rotation(s) of the symmetric-gradient
       /// viscous term, on the locally owned velocity dofs.
@@ -417,6 +421,12 @@ namespace cellfront
       /// (if aging) approximate inverse while momentum_matrix is
       /// reassembled.
       dealii::TrilinosWrappers::SparseMatrix momentum_preconditioner_matrix;
+      /// With 'momentum AMG operator = component blocks', the AMG's matrix:
+      /// momentum_matrix without the couplings between components, on the
+      /// same rows and columns; block_entries[k] is where the k-th entry of
+      /// its local rows sits in momentum_matrix's local rows.
+      std::unique_ptr<Epetra_CrsMatrix> momentum_block_matrix;
+      std::vector<int>                  block_entries;
       /// compute_momentum_null_space(): n_null_space_modes vectors of the
       /// locally owned velocity dofs, one after the other.
       std::vector<double>                       momentum_null_space;
