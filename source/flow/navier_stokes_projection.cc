@@ -919,10 +919,11 @@ namespace cellfront
       int                    *a_columns = nullptr, *b_columns = nullptr;
       if (!momentum_block_matrix)
         {
-          // The component of every owned dof (each lies on an owned cell),
-          // then of every column: periodicity and hanging nodes couple
-          // dofs beyond the ghost cells, so the columns' come from their
-          // owners.
+          // The layout, once per mesh. The component of every owned dof
+          // (each lies on an owned cell), then of every column: periodicity
+          // and hanging nodes couple dofs beyond the ghost cells, so the
+          // columns' come from their owners.
+          AssertThrow(A.RowMap().SameAs(A.DomainMap()), ExcInternalError());
           Epetra_Vector                        owned_component(A.DomainMap());
           std::vector<types::global_dof_index> indices(
             fe_velocity.n_dofs_per_cell());
@@ -945,8 +946,6 @@ namespace cellfront
             column_component.Import(owned_component, *A.Importer(), Insert);
           else
             column_component = owned_component;
-          const Epetra_BlockMap &rows = A.RowMap();
-          AssertThrow(rows.SameAs(A.DomainMap()), ExcInternalError());
 
           const int        n_rows = A.NumMyRows();
           std::vector<int> row_lengths(n_rows, 0);
@@ -954,9 +953,8 @@ namespace cellfront
           for (int r = 0; r < n_rows; ++r)
             {
               A.ExtractMyRowView(r, n_a, a_values, a_columns);
-              const double c = owned_component[r];
               for (int k = 0; k < n_a; ++k)
-                if (column_component[a_columns[k]] == c)
+                if (column_component[a_columns[k]] == owned_component[r])
                   {
                     block_entries.push_back(k);
                     ++row_lengths[r];
@@ -968,45 +966,34 @@ namespace cellfront
                                                  A.ColMap(),
                                                  row_lengths.data(),
                                                  true);
-          std::vector<int> columns;
-          for (int r = 0, e = 0; r < n_rows; ++r)
+          std::vector<int>    columns;
+          std::vector<double> zeros;
+          for (int r = 0, e = 0; r < n_rows; e += row_lengths[r], ++r)
             {
               A.ExtractMyRowView(r, n_a, a_values, a_columns);
               columns.resize(row_lengths[r]);
-              std::vector<double> values(row_lengths[r]);
+              zeros.assign(row_lengths[r], 0.);
               for (int k = 0; k < row_lengths[r]; ++k)
-                {
-                  columns[k] = a_columns[block_entries[e + k]];
-                  values[k]  = a_values[block_entries[e + k]];
-                }
+                columns[k] = a_columns[block_entries[e + k]];
               momentum_block_matrix->InsertMyValues(r,
                                                     row_lengths[r],
-                                                    values.data(),
+                                                    zeros.data(),
                                                     columns.data());
-              e += row_lengths[r];
             }
           momentum_block_matrix->FillComplete(A.DomainMap(), A.RangeMap());
-          // FillComplete sorts each row by local column, as A's rows are:
-          // the entries must still line up.
-          for (int r = 0, e = 0; r < n_rows; e += n_b, ++r)
-            {
-              A.ExtractMyRowView(r, n_a, a_values, a_columns);
-              momentum_block_matrix->ExtractMyRowView(r,
-                                                      n_b,
-                                                      b_values,
-                                                      b_columns);
-              for (int k = 0; k < n_b; ++k)
-                AssertThrow(b_columns[k] == a_columns[block_entries[e + k]],
-                            ExcInternalError());
-            }
-          return;
         }
+      // The values. FillComplete sorted each row by local column, as A's
+      // rows are, so the entries line up with block_entries.
       for (int r = 0, e = 0; r < A.NumMyRows(); e += n_b, ++r)
         {
           A.ExtractMyRowView(r, n_a, a_values, a_columns);
           momentum_block_matrix->ExtractMyRowView(r, n_b, b_values, b_columns);
           for (int k = 0; k < n_b; ++k)
-            b_values[k] = a_values[block_entries[e + k]];
+            {
+              Assert(b_columns[k] == a_columns[block_entries[e + k]],
+                     ExcInternalError());
+              b_values[k] = a_values[block_entries[e + k]];
+            }
         }
     }
 
