@@ -85,6 +85,17 @@ namespace cellfront
         "component blocks').",
         this->prm,
         Patterns::Selection("full|component blocks"));
+      add_parameter(
+        "momentum matrix assembly",
+        momentum_matrix_assembly,
+        "With cells in a plasma of constant density and viscosity (and "
+        "explicit or no convection). 'plasma plus corrections': the plasma's "
+        "matrix, assembled once per mesh and dt, plus every step the cell "
+        "matrices of mu - mu0 and (rho - rho0) alpha0/dt on the cells where "
+        "rho or mu differ from the plasma's; the same matrix to round-off as "
+        "'full', which assembles every cell every step (doc/numerics.md).",
+        this->prm,
+        Patterns::Selection("plasma plus corrections|full"));
       add_parameter("linear solver tolerance",
                     linear_solver_tolerance,
                     "Krylov solvers stop at this residual relative to the "
@@ -106,6 +117,8 @@ namespace cellfront
         rotational = pressure_update == "rotational";
         momentum_amg_component_blocks
           = momentum_amg_operator == "component blocks";
+        momentum_corrections
+          = momentum_matrix_assembly == "plasma plus corrections";
       });
     }
   } // namespace flow

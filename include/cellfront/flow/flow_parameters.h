@@ -50,6 +50,13 @@ namespace cellfront
       std::string momentum_amg_operator         = "component blocks";
       bool        momentum_amg_component_blocks = true;
 
+      /// 'momentum matrix assembly': with cells in a plasma of constant
+      /// properties, the plasma's matrix plus per-step corrections where the
+      /// cells' fluids are ('plasma plus corrections'), or a full assembly
+      /// every step ('full').
+      std::string momentum_matrix_assembly = "plasma plus corrections";
+      bool        momentum_corrections     = true;
+
       double       linear_solver_tolerance      = 1e-10;
       unsigned int linear_solver_max_iterations = 1000;
 

@@ -358,6 +358,19 @@ namespace cellfront
       /// a velocity component with itself (its layout made once per mesh).
       void
       copy_component_blocks();
+      /// momentum_matrix := momentum_background_matrix, value by value (the
+      /// two share one sparsity pattern).
+      void
+      copy_background_values();
+      /// Add one cell's correction matrix to momentum_matrix: straight into
+      /// the rows' values where the cell has no constrained dof and owns
+      /// all its rows (the entries' places looked up once per mesh), through
+      /// the constraints otherwise.
+      void
+      add_cell_correction(
+        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+        const std::vector<dealii::types::global_dof_index>           &indices,
+        const dealii::FullMatrix<double>                             &matrix);
       /// Near-null space of the momentum operator for the AMG: the dim
       /// translations and the rigid rotation(s) of the symmetric-gradient
       /// viscous term, on the locally owned velocity dofs.
@@ -427,6 +440,18 @@ namespace cellfront
       /// its local rows sits in momentum_matrix's local rows.
       std::unique_ptr<Epetra_CrsMatrix> momentum_block_matrix;
       std::vector<int>                  block_entries;
+      /// Per active cell, for add_cell_correction(): whether its entries are
+      /// added directly, the local rows of its dofs and, for row i, the
+      /// place of dof j's entry in that row's values at [i n + j]. Made when
+      /// the cell is first corrected on a mesh, cleared with the mesh.
+      struct CellEntries
+      {
+        bool             looked_up = false;
+        bool             direct    = false;
+        std::vector<int> rows;
+        std::vector<int> places;
+      };
+      std::vector<CellEntries> correction_entries;
       /// compute_momentum_null_space(): n_null_space_modes vectors of the
       /// locally owned velocity dofs, one after the other.
       std::vector<double>                       momentum_null_space;
