@@ -89,8 +89,10 @@ namespace cellfront
       "mu0 h l^2 / kappa, the explicit bending force's limit (h: the finest "
       "cell, l: the shortest edge of the membrane now). 0 disables it. "
       "Measured on a capsule with bending alone (doc/detachment_3d.md, "
-      "'Bending in 3D', with l the longest edge at rest): the energy balance "
-      "holds to 1e-3 up to c = 1.2 and fails from 2.4; runs stop at 12.",
+      "'Bending in 3D'): with this bound the energy balance holds to 1e-5 "
+      "up to c = 3 and to 2e-4 at 4, D12 changes by less than 1% from c = 1 "
+      "to 4; at fixed steps it failed 1e-3 from c = 3.7 (with l the shortest "
+      "edge) and runs stopped at 18.",
       this->prm,
       Patterns::Double(0, 1000));
     add_parameter("maximum CFL",
