@@ -861,6 +861,8 @@ namespace cellfront
     void
     NavierStokesProjection<dim>::copy_background_values()
     {
+      // Not SparseMatrix::copy_from(): it drops the buffer for the rows of
+      // other ranks that the corrections on ghost-row cells add to.
       const Epetra_CrsMatrix &A = momentum_matrix.trilinos_matrix();
       const Epetra_CrsMatrix &B = momentum_background_matrix.trilinos_matrix();
       AssertDimension(A.NumMyRows(), B.NumMyRows());
