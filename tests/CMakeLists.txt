@@ -84,6 +84,12 @@ cellfront_script_test(detachment.calibrated_default calibrated_default.sh
 cellfront_script_test(detachment.calibration_reproduces calibration_reproduces.sh
   cellfront "calibration reproduction checks: OK")
 
+# Two capsules with nuclei in shear, point-symmetric about the box's centre:
+# each other's images to the solver tolerance, volumes kept, and the same
+# cells.csv on one rank and on two (the cells on different ranks).
+cellfront_script_test(capsule_shear.cell_pair_3d cell_pair_3d.sh
+  cellfront "cell pair checks: OK")
+
 # Checkpoint and restart: killed with SIGKILL at a random step after a
 # checkpoint and resumed, a run ends as the uninterrupted one (t_c, final
 # norms, cells.csv), on one rank and on two; a two-rank checkpoint resumed

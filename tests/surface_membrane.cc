@@ -7,11 +7,14 @@
 // gradient of the discrete energy, sum to zero force and torque, vanish
 // under a rigid motion; and on an inflated sphere they balance the Laplace
 // pressure jump 2 tau / r, weakly, at second order in the edge length.
+#include <cellfront/front/surface_bending.h>
+#include <cellfront/front/surface_cell.h>
 #include <cellfront/front/surface_law.h>
 #include <cellfront/front/triangulated_surface.h>
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -377,6 +380,72 @@ main()
       check(name + ": no force after a rigid motion (1e-12 G_s R)",
             worst < 1e-12 * law->shear_modulus);
     }
+
+  // Each rank's share of the per-element work (front::WorkShare): a cell
+  // with a nucleus, both distorted, with bending; split into 1 to 7 parts,
+  // the ranges tile the triangles and hinges, the parts' forces sum to the
+  // whole to round-off, and the largest stiffness and the shortest edge over
+  // the parts are the whole's, exactly.
+  {
+    const auto     law = front::create_surface_law("neo-Hookean", 1.5, 0.);
+    const Point<3> center(0.5, -2., 3.);
+    const auto     elastic = [&](const double radius) {
+      const auto rest = front::icosphere(center, radius, 2);
+      auto       now  = rest;
+      now.set_positions(cellfront_tests::distorted_vertices(rest, center));
+      return front::ElasticSurface{
+        now,
+        std::make_shared<const front::SurfaceReference>(rest),
+        law,
+        std::make_shared<const front::SurfaceBending>(rest, 0.3),
+        rest.volume(),
+        rest.area()};
+    };
+    const std::vector<front::SurfaceCell> cells{
+      front::SurfaceCell{elastic(1.), elastic(0.76)}};
+    const auto   whole    = front::surface_forces(cells);
+    const double stiffest = front::stiffest_triangle(cells[0]);
+    const double shortest = cells[0].membrane.shortest_edge();
+    double       largest  = 0;
+    for (const auto &f : whole)
+      largest = std::max(largest, f.norm());
+    const unsigned int rest_triangles = cells[0].membrane.n_triangles();
+    bool               tiled = true, extremes = true;
+    double             worst = 0;
+    for (unsigned int n = 1; n <= 7; ++n)
+      {
+        std::vector<Tensor<1, 3>> sum(whole.size());
+        double                    part_stiffest = 0;
+        double       part_shortest = std::numeric_limits<double>::max();
+        unsigned int next          = 0;
+        for (unsigned int p = 0; p < n; ++p)
+          {
+            const front::WorkShare share{p, n};
+            const auto [first, last] = share.range(rest_triangles);
+            tiled                    = tiled && first == next && last >= first;
+            next                     = last;
+            const auto part          = front::surface_forces(cells, share);
+            for (unsigned int i = 0; i < sum.size(); ++i)
+              sum[i] += part[i];
+            part_stiffest = std::max(part_stiffest,
+                                     front::stiffest_triangle(cells[0], share));
+            part_shortest
+              = std::min(part_shortest, cells[0].membrane.shortest_edge(share));
+          }
+        tiled = tiled && next == rest_triangles;
+        extremes
+          = extremes && part_stiffest == stiffest && part_shortest == shortest;
+        for (unsigned int i = 0; i < sum.size(); ++i)
+          worst = std::max(worst, (sum[i] - whole[i]).norm() / largest);
+      }
+    check("work shares of 1 to 7 parts tile the triangles", tiled);
+    check("work shares: the parts' forces (elastic and bending, membrane and "
+          "nucleus) sum to the whole (1e-14)",
+          worst < 1e-14);
+    check("work shares: stiffest triangle and shortest edge over the parts "
+          "are the whole's (exactly)",
+          extremes);
+  }
 
   // An inflated sphere: the forces balance the Laplace jump 2 tau / r.
   for (const auto &[name, C] :

@@ -1,7 +1,9 @@
 #include <cellfront/adhesion/cell_adhesion.h>
 #include <cellfront/coupling/immersed_surfaces.h>
 
+#include <deal.II/base/array_view.h>
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +22,9 @@ namespace cellfront
                                        const double              finest_cell)
       : cell_list(std::move(cells))
       , parameters(parameters)
+      , communicator(velocity_dofs.get_communicator())
+      , share{Utilities::MPI::this_mpi_process(communicator),
+              Utilities::MPI::n_mpi_processes(communicator)}
       , delta_kernel(create_delta_kernel(parameters.kernel))
       // The kernel width as ImmersedFronts: h_e = factor h / degree.
       , coupling(std::make_unique<DeltaCoupling<3>>(
@@ -79,7 +84,14 @@ namespace cellfront
       if (forces_markers == static_cast<long>(markers_version)
           && forces_bonds == bonds)
         return;
-      vertex_forces                 = front::surface_forces(cell_list);
+      // Each rank its share of the triangles and hinges; one sum.
+      vertex_forces = front::surface_forces(cell_list, share);
+      if (share.n_parts > 1 && !vertex_forces.empty())
+        Utilities::MPI::sum(ArrayView<const double>(&vertex_forces[0][0],
+                                                    3 * vertex_forces.size()),
+                            communicator,
+                            ArrayView<double>(&vertex_forces[0][0],
+                                              3 * vertex_forces.size()));
       const std::vector<Point<3>> x = markers();
       if (work_markers.size() == x.size())
         for (unsigned int m = 0; m < x.size(); ++m)
@@ -96,6 +108,26 @@ namespace cellfront
         }
       forces_markers = markers_version;
       forces_bonds   = bonds;
+    }
+
+
+
+    ImmersedSurfaces::MembraneBounds
+    ImmersedSurfaces::membrane_bounds() const
+    {
+      MembraneBounds bounds;
+      front::for_each_surface(cell_list, [&](const front::ElasticSurface &s) {
+        bounds.stiffest.push_back(front::stiffest_triangle(s, share));
+        bounds.shortest_edge.push_back(s.membrane.shortest_edge(share));
+      });
+      if (share.n_parts > 1)
+        {
+          Utilities::MPI::max(bounds.stiffest, communicator, bounds.stiffest);
+          Utilities::MPI::min(bounds.shortest_edge,
+                              communicator,
+                              bounds.shortest_edge);
+        }
+      return bounds;
     }
 
 

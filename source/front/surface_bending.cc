@@ -90,15 +90,18 @@ namespace cellfront
 
     void
     SurfaceBending::add_forces(const TriangulatedSurface &surface,
-                               std::vector<Tensor<1, 3>> &forces) const
+                               std::vector<Tensor<1, 3>> &forces,
+                               const WorkShare           &share) const
     {
       const auto &x = surface.positions();
       if (forces.empty())
         forces.resize(x.size());
       AssertDimension(forces.size(), x.size());
-      for (const auto &hinge : hinges)
+      const auto [first, last] = share.range(hinges.size());
+      for (unsigned int i = first; i < last; ++i)
         {
-          const HingeGeometry g = geometry(x, hinge.v);
+          const Hinge        &hinge = hinges[i];
+          const HingeGeometry g     = geometry(x, hinge.v);
           const double        dE_dtheta
             = edge_constant * std::sin(g.angle() - hinge.reference_angle);
           const Tensor<1, 3> grad_c = -g.n1 / g.h_c, grad_d = -g.n2 / g.h_d;

@@ -58,14 +58,19 @@ namespace cellfront
 
 
     std::vector<Tensor<1, 3>>
-    surface_forces(const std::vector<SurfaceCell> &cells)
+    surface_forces(const std::vector<SurfaceCell> &cells,
+                   const WorkShare                &share)
     {
       std::vector<Tensor<1, 3>> all, one;
       for_each_surface(cells, [&](const ElasticSurface &s) {
         one.clear();
-        add_surface_elastic_forces(s.membrane, *s.reference, *s.law, one);
+        add_surface_elastic_forces(s.membrane,
+                                   *s.reference,
+                                   *s.law,
+                                   one,
+                                   share);
         if (s.bending)
-          s.bending->add_forces(s.membrane, one);
+          s.bending->add_forces(s.membrane, one, share);
         all.insert(all.end(), one.begin(), one.end());
       });
       return all;
@@ -88,10 +93,11 @@ namespace cellfront
 
 
     double
-    stiffest_triangle(const ElasticSurface &c)
+    stiffest_triangle(const ElasticSurface &c, const WorkShare &share)
     {
-      double stiffest = 0.;
-      for (unsigned int t = 0; t < c.membrane.n_triangles(); ++t)
+      double stiffest          = 0.;
+      const auto [first, last] = share.range(c.membrane.n_triangles());
+      for (unsigned int t = first; t < last; ++t)
         {
           const auto [l1, l2]
             = principal_stretches(c.membrane, *c.reference, t);

@@ -55,15 +55,18 @@ namespace cellfront
         return m;
       }
 
-      /// The shortest and the longest edge.
+      /// The shortest and the longest edge (of the triangles of `share`).
       std::pair<double, double>
       edge_lengths(const std::vector<Point<3>>                      &x,
-                   const std::vector<TriangulatedSurface::Triangle> &triangles)
+                   const std::vector<TriangulatedSurface::Triangle> &triangles,
+                   const WorkShare                                  &share = {})
       {
         std::pair<double, double> range{std::numeric_limits<double>::max(), 0.};
-        for (const auto &t : triangles)
+        const auto [first, last] = share.range(triangles.size());
+        for (unsigned int k = first; k < last; ++k)
           for (unsigned int i = 0; i < 3; ++i)
             {
+              const auto  &t = triangles[k];
               const double l = x[t[i]].distance(x[t[(i + 1) % 3]]);
               range.first    = std::min(range.first, l);
               range.second   = std::max(range.second, l);
@@ -147,9 +150,9 @@ namespace cellfront
 
 
     double
-    TriangulatedSurface::shortest_edge() const
+    TriangulatedSurface::shortest_edge(const WorkShare &share) const
     {
-      return edge_lengths(vertices, triangles).first;
+      return edge_lengths(vertices, triangles, share).first;
     }
 
 
@@ -660,11 +663,13 @@ namespace cellfront
     add_surface_elastic_forces(const TriangulatedSurface &surface,
                                const SurfaceReference    &reference,
                                const SurfaceLaw          &law,
-                               std::vector<Tensor<1, 3>> &forces)
+                               std::vector<Tensor<1, 3>> &forces,
+                               const WorkShare           &share)
     {
       AssertDimension(surface.n_triangles(), reference.n_triangles());
       forces.resize(surface.n_vertices());
-      for (unsigned int t = 0; t < surface.n_triangles(); ++t)
+      const auto [first, last] = share.range(surface.n_triangles());
+      for (unsigned int t = first; t < last; ++t)
         {
           const auto [e1, e2] = edges(surface, t);
           const auto   g      = metric(e1, e2);

@@ -399,24 +399,30 @@ namespace cellfront
       if constexpr (with_cells<dim>)
         if (fronts)
           {
-            TimerOutput::Scope scope(timer, "fronts");
-            // Fronts: coupling weights at X^n, u^n(X^n).
-            fronts->begin_step(solver->velocity());
-            // Indicators, which rho and mu read during the flow step.
-            if (indicator)
-              indicator->update(fronts->cells());
+            {
+              TimerOutput::Scope scope(timer, "fronts");
+              // Fronts: coupling weights at X^n, u^n(X^n).
+              fronts->begin_step(solver->velocity());
+              // Indicators, which rho and mu read during the flow step.
+              if (indicator)
+                indicator->update(fronts->cells());
+            }
             // Forces: membrane and bonds at X^n, and the ones the flow step
             // spreads (semi-implicit membrane: for this dt).
+            TimerOutput::Scope scope(timer, "membrane forces");
             fronts->update_forces(adhesion.get());
             fronts->forces_for_step(dt, adhesion.get());
           }
       if constexpr (with_surfaces<dim>)
         if (surfaces)
           {
-            TimerOutput::Scope scope(timer, "fronts");
-            surfaces->begin_step(solver->velocity());
-            if (indicator)
-              indicator->update(surfaces->cells());
+            {
+              TimerOutput::Scope scope(timer, "fronts");
+              surfaces->begin_step(solver->velocity());
+              if (indicator)
+                indicator->update(surfaces->cells());
+            }
+            TimerOutput::Scope scope(timer, "membrane forces");
             surfaces->update_forces(adhesion.get());
           }
       // Flow: velocity, pressure, correction.
@@ -577,18 +583,27 @@ namespace cellfront
             const double mu         = std::min(1., 0.5 * (1. + mu1));
             const double mu_nucleus
               = std::min(mu1, 0.5 * (mu1 + population.nucleus_viscosity / mu0));
+            // Per membrane (each rank its share of the triangles, reduced).
+            const auto membranes = surfaces->membrane_bounds();
+            // The viscosity of a membrane's fluids, in the order of
+            // for_each_surface(): membrane, then nucleus, cell by cell.
+            std::vector<const front::ElasticSurface *> surface_of;
+            std::vector<double>                        mu_of;
             for (const auto &c : surfaces->cells())
               {
-                const double stiffest = front::stiffest_triangle(c);
-                if (stiffest > 0)
-                  bound(control.membrane_stability * mu * h / stiffest,
-                        "membrane");
-                const double nucleus
-                  = c.nucleus ? front::stiffest_triangle(*c.nucleus) : 0.;
-                if (nucleus > 0)
-                  bound(control.membrane_stability * mu_nucleus * h / nucleus,
-                        "membrane");
+                surface_of.push_back(&c);
+                mu_of.push_back(mu);
+                if (c.nucleus)
+                  {
+                    surface_of.push_back(&*c.nucleus);
+                    mu_of.push_back(mu_nucleus);
+                  }
               }
+            for (unsigned int i = 0; i < surface_of.size(); ++i)
+              if (membranes.stiffest[i] > 0)
+                bound(control.membrane_stability * mu_of[i] * h
+                        / membranes.stiffest[i],
+                      "membrane");
             // A bond is a point spring on the membrane: its force spreads
             // over a kernel of width ~h, so dt <= c_b mu h / k_max, the 2D
             // bound with the depth spacing replaced by h.
@@ -600,23 +615,15 @@ namespace cellfront
               }
             // Explicit bending: dt <= c mu h l^2 / kappa, l the shortest
             // edge now (doc/detachment_3d.md, "Bending in 3D").
-            const auto bound_bending
-              = [&](const front::ElasticSurface &s, const double mu_s) {
-                  if (s.bending)
-                    {
-                      const double l = s.membrane.shortest_edge();
-                      bound(control.bending_stability * mu_s * h * l * l
-                              / s.bending->rigidity(),
-                            "bending");
-                    }
-                };
             if (control.bending_stability > 0)
-              for (const auto &c : surfaces->cells())
-                {
-                  bound_bending(c, mu);
-                  if (c.nucleus)
-                    bound_bending(*c.nucleus, mu_nucleus);
-                }
+              for (unsigned int i = 0; i < surface_of.size(); ++i)
+                if (surface_of[i]->bending)
+                  {
+                    const double l = membranes.shortest_edge[i];
+                    bound(control.bending_stability * mu_of[i] * h * l * l
+                            / surface_of[i]->bending->rigidity(),
+                          "bending");
+                  }
           }
       if (control.maximum_time_step > 0)
         bound(control.maximum_time_step / scene.units.time_scale, "maximum");
@@ -672,7 +679,10 @@ namespace cellfront
       if constexpr (with_cells<dim>)
         if (fronts)
           {
-            fronts->update_forces(adhesion.get());
+            {
+              TimerOutput::Scope scope(timer, "membrane forces");
+              fronts->update_forces(adhesion.get());
+            }
             cell_diagnostics->write_time_series(solver->time(),
                                                 fronts->cells(),
                                                 fronts->tensions(),
@@ -683,7 +693,10 @@ namespace cellfront
         if (surfaces)
           {
             // The forces at the new vertices, and the work up to them.
-            surfaces->update_forces(adhesion.get());
+            {
+              TimerOutput::Scope scope(timer, "membrane forces");
+              surfaces->update_forces(adhesion.get());
+            }
             surface_diagnostics->write_time_series(solver->time(),
                                                    surfaces->cells(),
                                                    bonds);

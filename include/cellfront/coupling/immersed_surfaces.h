@@ -36,7 +36,17 @@ namespace cellfront
      * 'front coupling/maximum area change', then restores the volume if
      * 'conserve area' is on (front::TriangulatedSurface::restore_volume):
      * every membrane, a cell's and its nucleus's, keeps its own volume.
-     * The membrane force is explicit. Markers are replicated on every rank.
+     * The membrane force is explicit.
+     *
+     * Parallel work is owner-computes: every rank stores every vertex (24
+     * bytes each); the coupling (weights, interpolation, spreading) is done
+     * by each rank on its own fluid cells, and the per-element membrane work
+     * (elastic and bending forces, the time-step bounds) by each rank on its
+     * share of every membrane's triangles and hinges (front::WorkShare),
+     * summed or reduced over the ranks once per step. What every rank still
+     * repeats is linear in the vertices and cheap beside it: the Heun
+     * update, the fold and volume checks, the volume correction, the bonds
+     * (doc/detachment_3d.md, "Cost").
      */
     class ImmersedSurfaces
     {
@@ -83,6 +93,18 @@ namespace cellfront
       {
         return front::all_vertices(cell_list);
       }
+      /// For the explicit time-step bounds, per membrane in the order of
+      /// front::for_each_surface(): the stiffest triangle's d tau / d lambda
+      /// (front::stiffest_triangle) and the shortest edge, each rank
+      /// computing its share, reduced over the ranks (call on every rank).
+      struct MembraneBounds
+      {
+        std::vector<double> stiffest;
+        std::vector<double> shortest_edge;
+      };
+      MembraneBounds
+      membrane_bounds() const;
+
       /// The vertex forces of update_forces(): elastic plus bonds.
       const std::vector<dealii::Tensor<1, 3>> &
       forces() const
@@ -185,8 +207,11 @@ namespace cellfront
       void
       set_all_markers(const std::vector<dealii::Point<3>> &x);
 
-      std::vector<front::SurfaceCell>    cell_list;
-      const CouplingParameters          &parameters;
+      std::vector<front::SurfaceCell> cell_list;
+      const CouplingParameters       &parameters;
+      MPI_Comm                        communicator;
+      /// This rank's share of every membrane's triangles and hinges.
+      front::WorkShare                   share;
       std::shared_ptr<const DeltaKernel> delta_kernel;
       std::unique_ptr<DeltaCoupling<3>>  coupling;
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cellfront/front/triangulated_surface.h>
+#include <cellfront/front/work_share.h>
 
 #include <deal.II/base/tensor.h>
 
@@ -46,10 +47,12 @@ namespace cellfront
       }
 
       /// Add the bending forces on the fluid (minus dE/dx) to `forces`, one
-      /// per vertex (resized if empty).
+      /// per vertex (resized if empty): of the hinges of `share` (default:
+      /// all).
       void
       add_forces(const TriangulatedSurface         &surface,
-                 std::vector<dealii::Tensor<1, 3>> &forces) const;
+                 std::vector<dealii::Tensor<1, 3>> &forces,
+                 const WorkShare                   &share = {}) const;
 
       double
       energy(const TriangulatedSurface &surface) const;

@@ -3,6 +3,7 @@
 #include <cellfront/front/surface_bending.h>
 #include <cellfront/front/surface_law.h>
 #include <cellfront/front/triangulated_surface.h>
+#include <cellfront/front/work_share.h>
 
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
@@ -80,9 +81,12 @@ namespace cellfront
     all_vertices(const std::vector<SurfaceCell> &cells);
 
     /// The elastic (and bending) forces on the fluid at every vertex of all
-    /// membranes, nuclei's too (concatenated as all_vertices()).
+    /// membranes, nuclei's too (concatenated as all_vertices()), from the
+    /// triangles and hinges of `share` of every membrane (default: all; the
+    /// shares of all parts sum to the whole).
     std::vector<dealii::Tensor<1, 3>>
-    surface_forces(const std::vector<SurfaceCell> &cells);
+    surface_forces(const std::vector<SurfaceCell> &cells,
+                   const WorkShare                &share = {});
 
     /// The membranes' elastic energy (nuclei's too), sum over surfaces and
     /// triangles of A0 W(I1, J), plus their bending energy.
@@ -94,9 +98,11 @@ namespace cellfront
      * own stretch, the other held) over all triangles at their current
      * stretches, in solver units: the 3D counterpart of the 2D fronts'
      * max dT/deps, which bounds an explicit time step. At rest it is
-     * K + G_s (4 G_s for the neo-Hookean law).
+     * K + G_s (4 G_s for the neo-Hookean law). Over the triangles of
+     * `share` (default: all).
      */
     double
-    stiffest_triangle(const ElasticSurface &surface);
+    stiffest_triangle(const ElasticSurface &surface,
+                      const WorkShare      &share = {});
   } // namespace front
 } // namespace cellfront

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cellfront/front/work_share.h>
+
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
@@ -75,9 +77,10 @@ namespace cellfront
       double
       longest_edge() const;
 
-      /// Shortest edge (the explicit bending force's time-step bound).
+      /// Shortest edge (the explicit bending force's time-step bound), of
+      /// the triangles of `share` (default: all).
       double
-      shortest_edge() const;
+      shortest_edge(const WorkShare &share = {}) const;
 
       /// Unit vertex normals: the normalized sum of the area normals of the
       /// vertex's triangles.
@@ -254,11 +257,12 @@ namespace cellfront
 
     /// Nodal elastic forces on the fluid, minus the gradient of
     /// surface_elastic_energy (exactly), added to `forces` (resized to the
-    /// vertices).
+    /// vertices): of the triangles of `share` (default: all).
     void
     add_surface_elastic_forces(const TriangulatedSurface         &surface,
                                const SurfaceReference            &reference,
                                const SurfaceLaw                  &law,
-                               std::vector<dealii::Tensor<1, 3>> &forces);
+                               std::vector<dealii::Tensor<1, 3>> &forces,
+                               const WorkShare                   &share = {});
   } // namespace front
 } // namespace cellfront

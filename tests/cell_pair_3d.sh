@@ -1,0 +1,143 @@
+#!/usr/bin/env bash
+# Two 3D capsules with nuclei in simple shear, placed point-symmetric about
+# the centre c = (4, 4, 4) of the shear box of prm/validation/capsule_shear_3d
+# (at 2.5, 2.7, 3.5 and 5.5, 5.3, 4.5: they pass each other 2.6 R apart
+# across the flow), run on one rank and on two. The point reflection
+# x -> 2c - x maps the shear flow, the walls, the periodic box, its mesh and
+# the icosphere onto themselves and the two cells onto each other, so the
+# discrete problem is symmetric: only the linear solvers (tolerance 1e-8)
+# and round-off break the symmetry. Passes if, at every written time,
+#   - the cells are each other's images: D12, theta, the semi-axes, the
+#     profile D and the nuclei's D12 and theta agree to 1e-5 (relative for
+#     D12 and the axes, in rad for theta), the centroids' sum is 2c to
+#     1e-5 R (measured over the 12 steps: 7e-7 and 6e-7 R, on one rank
+#     and on two). An error that treats one cell unlike the other (its
+#     share of the marker vectors, across cells and nuclei, its volume
+#     correction, its material) breaks the symmetry: one cell's membrane
+#     forces scaled by 1.001 (a temporary build) gave a shape mismatch of
+#     3.3e-5 and failed;
+#   - every volume, restored every step, is that of the start to 1e-9;
+#   - the two-rank run, where the cells lie on different ranks, prints the
+#     same cells.csv as the one-rank run to 1e-6 of each column's largest
+#     value (the volume changes, at round-off, to 1e-9 absolute).
+#   cell_pair_3d.sh CELLFRONT SOURCE_DIR
+set -euo pipefail
+exe=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cat > "$work/run.prm" <<PRM
+include $src/prm/validation/capsule_shear_3d.prm
+include $src/tests/quiet_run.prm
+subsection mesh
+  set coarse cell size = 0.8
+end
+subsection mesh adaptation
+  set maximum level = 1
+end
+subsection cells
+  set centres              = 2.5, 2.7, 3.5; 5.5, 5.3, 4.5
+  set surface subdivisions = 2
+  set membrane stiffness   = 5      # Ca = 0.6
+  set nucleus              = true
+  set nucleus stiffness    = 50
+  set nucleus density      = 0.1
+  set nucleus viscosity    = 4
+end
+subsection simulation control
+  set time step = 0.05
+  set end time  = 0.6
+end
+PRM
+mpi=(mpirun --allow-run-as-root --oversubscribe)
+for np in 1 2; do
+  mkdir -p "$work/np$np"
+  cp "$work/run.prm" "$work/np$np/"
+  (cd "$work/np$np" && "${mpi[@]}" -np $np "$exe" run.prm)
+done
+
+# The pair at every written time: mirror images of each other.
+symmetry() {
+  awk -F, -v label="$1" '
+    /^#/ { next }
+    !header { for (i = 1; i <= NF; ++i) col[$i] = i; header = 1; next }
+    {
+      t = $col["time_k"]; c = $col["cell"]
+      for (i = 1; i <= NF; ++i) v[t, c, i] = $i
+      times[t] = 1
+    }
+    function rel(a, b) { return (a - b) / (a > b ? (a > 0 ? a : -a) : (b > 0 ? b : -b)) }
+    function abs(x) { return x < 0 ? -x : x }
+    END {
+      worst_shape = 0; worst_centre = 0; worst_volume = 0; n = 0
+      for (t in times) {
+        ++n
+        split("D12 a1 a2 a3 D_profile nucleus_D12", relative, " ")
+        for (k in relative) {
+          i = col[relative[k]]
+          if (v[t, 0, i] != 0 || v[t, 1, i] != 0) {
+            e = abs(rel(v[t, 0, i], v[t, 1, i]))
+            if (v[t, 0, i] > 1e-3 && e > worst_shape) worst_shape = e
+          }
+        }
+        split("theta nucleus_theta", angles, " ")
+        for (k in angles) {
+          i = col[angles[k]]
+          # D12 ~ 0 at the start leaves theta undefined.
+          if (v[t, 0, col["D12"]] > 1e-3) {
+            e = abs(v[t, 0, i] - v[t, 1, i])
+            if (e > worst_shape) worst_shape = e
+          }
+        }
+        split("x_c y_c z_c nucleus_x_c nucleus_y_c nucleus_z_c", centres, " ")
+        for (k in centres) {
+          i = col[centres[k]]
+          e = abs(v[t, 0, i] + v[t, 1, i] - 8)
+          if (e > worst_centre) worst_centre = e
+        }
+        split("volume_change nucleus_volume_change", volumes, " ")
+        for (k in volumes)
+          for (c = 0; c <= 1; ++c) {
+            e = abs(v[t, c, col[volumes[k]]])
+            if (e > worst_volume) worst_volume = e
+          }
+      }
+      printf "%s: %d times; image mismatch: shape %.1e, centroids %.1e R; volume change %.1e\n", label, n, worst_shape, worst_centre, worst_volume
+      if (n < 2) { print "FAILED: " label ": cells.csv has no time beyond the start"; exit }
+      if (!(worst_shape <= 1e-5)) print "FAILED: " label ": the cells are not each other'"'"'s images (shape)"
+      if (!(worst_centre <= 1e-5)) print "FAILED: " label ": the cells are not each other'"'"'s images (centroids)"
+      if (!(worst_volume <= 1e-9)) print "FAILED: " label ": a volume was not conserved"
+    }' "$2"
+}
+symmetry "one rank" "$work/np1/output/cells.csv" | tee "$work/checks"
+symmetry "two ranks" "$work/np2/output/cells.csv" | tee -a "$work/checks"
+
+# One rank against two, column by column.
+paste -d'|' "$work/np1/output/cells.csv" "$work/np2/output/cells.csv" \
+  | awk -F'|' '
+    /^#/ { next }
+    !header { n = split($1, names, ","); header = 1; next }
+    {
+      split($1, a, ","); split($2, b, ",")
+      for (i = 1; i <= n; ++i) {
+        d = a[i] - b[i]; d = d < 0 ? -d : d
+        s = a[i] < 0 ? -a[i] : a[i]
+        if (d > diff[i]) diff[i] = d
+        if (s > scale[i]) scale[i] = s
+      }
+      ++rows
+    }
+    END {
+      worst = 0
+      for (i = 1; i <= n; ++i) {
+        if (names[i] ~ /volume_change/) {
+          if (diff[i] > 1e-9) { print "FAILED: " names[i] " differs by " diff[i] " on two ranks"; bad = 1 }
+          continue
+        }
+        e = scale[i] > 0 ? diff[i] / scale[i] : diff[i]
+        if (e > worst) { worst = e; which = names[i] }
+      }
+      printf "one rank against two: %d rows, largest difference %.1e of its column (%s)\n", rows, worst, which
+      if (!(worst <= 1e-6)) print "FAILED: the two-rank run differs from the one-rank run"
+    }' | tee -a "$work/checks"
+grep -q FAILED "$work/checks" || echo "cell pair checks: OK"
