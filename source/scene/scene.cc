@@ -583,27 +583,33 @@ namespace cellfront
             const double mu         = std::min(1., 0.5 * (1. + mu1));
             const double mu_nucleus
               = std::min(mu1, 0.5 * (mu1 + population.nucleus_viscosity / mu0));
-            // Per membrane (each rank its share of the triangles, reduced).
-            const auto membranes = surfaces->membrane_bounds();
-            // The viscosity of a membrane's fluids, in the order of
-            // for_each_surface(): membrane, then nucleus, cell by cell.
-            std::vector<const front::ElasticSurface *> surface_of;
-            std::vector<double>                        mu_of;
+            // Per membrane, in the order of for_each_surface() (each rank
+            // its share of the triangles, reduced): the elastic bound and
+            // the explicit bending bound dt <= c mu h l^2 / kappa, l the
+            // shortest edge now (doc/detachment_3d.md, "Bending in 3D").
+            const auto   membranes = surfaces->membrane_bounds();
+            unsigned int next      = 0;
+            const auto   bound_membrane
+              = [&](const front::ElasticSurface &s, const double mu_s) {
+                  const unsigned int i = next++;
+                  if (membranes.stiffest[i] > 0)
+                    bound(control.membrane_stability * mu_s * h
+                            / membranes.stiffest[i],
+                          "membrane");
+                  if (s.bending && control.bending_stability > 0)
+                    {
+                      const double l = membranes.shortest_edge[i];
+                      bound(control.bending_stability * mu_s * h * l * l
+                              / s.bending->rigidity(),
+                            "bending");
+                    }
+                };
             for (const auto &c : surfaces->cells())
               {
-                surface_of.push_back(&c);
-                mu_of.push_back(mu);
+                bound_membrane(c, mu);
                 if (c.nucleus)
-                  {
-                    surface_of.push_back(&*c.nucleus);
-                    mu_of.push_back(mu_nucleus);
-                  }
+                  bound_membrane(*c.nucleus, mu_nucleus);
               }
-            for (unsigned int i = 0; i < surface_of.size(); ++i)
-              if (membranes.stiffest[i] > 0)
-                bound(control.membrane_stability * mu_of[i] * h
-                        / membranes.stiffest[i],
-                      "membrane");
             // A bond is a point spring on the membrane: its force spreads
             // over a kernel of width ~h, so dt <= c_b mu h / k_max, the 2D
             // bound with the depth spacing replaced by h.
@@ -613,17 +619,6 @@ namespace cellfront
                 if (k > 0)
                   bound(control.bond_stability * mu * h / k, "bonds");
               }
-            // Explicit bending: dt <= c mu h l^2 / kappa, l the shortest
-            // edge now (doc/detachment_3d.md, "Bending in 3D").
-            if (control.bending_stability > 0)
-              for (unsigned int i = 0; i < surface_of.size(); ++i)
-                if (surface_of[i]->bending)
-                  {
-                    const double l = membranes.shortest_edge[i];
-                    bound(control.bending_stability * mu_of[i] * h * l * l
-                            / surface_of[i]->bending->rigidity(),
-                          "bending");
-                  }
           }
       if (control.maximum_time_step > 0)
         bound(control.maximum_time_step / scene.units.time_scale, "maximum");
