@@ -17,7 +17,10 @@ namespace cellfront
      * index, not by the fluid cell the element lies in: a cell's membrane
      * sits on one or two ranks' cells (doc/detachment_3d.md, "Cost"), and
      * the split by index keeps every rank's part equal. The default is the
-     * whole loop.
+     * whole loop. (deal.II's Utilities::create_evenly_distributed_partitioning
+     * makes the same kind of split as an IndexSet; this range is that split
+     * without building an IndexSet per membrane per step, in a header every
+     * membrane file includes.)
      */
     struct WorkShare
     {
