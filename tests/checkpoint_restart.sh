@@ -9,8 +9,8 @@
 # norms, marker sums) equal to 1e-10 relative, and leave the same cells.csv
 # (no missing or repeated row). The same on two ranks, resumed on two; and
 # the two-rank checkpoint resumed on one rank (another partition: equal to
-# the solver tolerance, 1e-6 here), from the checkpoint before the last (as
-# after a kill between the renames of a checkpoint).
+# the solver tolerance, 1e-6 here), from checkpoint.previous/ (as after a
+# kill between the renames of a checkpoint).
 #   checkpoint_restart.sh CELLFRONT SOURCE_DIR
 set -euo pipefail
 exe=$(realpath "$1")
@@ -29,8 +29,8 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 # checkpoint every 8 of its 40 steps.
 scene=${SCENE:-2d}
 # A checkpoint every `every` steps; the kill comes 1 to `spread` steps after
-# the first one (on two ranks after the second, which --resume's fallback to
-# checkpoint.previous/ needs).
+# the first one (on two ranks after the second, so that a commit has moved
+# a checkpoint into checkpoint.previous/ before the kill).
 every=4 spread=36
 [ "$scene" = 3d ] && every=8 spread=20
 # The scene, then what both share: output every step, a checkpoint every
@@ -143,7 +143,7 @@ kill_after_checkpoint() { # output-dir extra command...
   victims=$(pgrep -P "$pid" || true)
   kill -9 "$pid" $victims 2> /dev/null || true
   wait "$pid" 2> /dev/null || true
-  echo "$out: killed after step $((rows - 3)) (a checkpoint existed at step $(sed -n 's/^step //p' "$out/checkpoint/info.txt"))"
+  echo "$out: killed after step $((rows - 3)) (the last complete checkpoint at step $(cat "$out/checkpoint/info.txt" "$out/checkpoint.previous/info.txt" 2> /dev/null | sed -n 's/^step //p' | head -1))"
 }
 
 cd "$work"
@@ -166,9 +166,17 @@ prm "$work/C1" > C1.prm
 "${mpi[@]}" -np 2 "$exe" A2.prm > A2.out 2>&1
 kill_after_checkpoint "$work/B2" $((every + 1 + RANDOM % (spread - every))) "${mpi[@]}" -np 2 "$exe" B2.prm
 cp -r "$work/B2" "$work/C1"
-# As if killed between the two renames of a checkpoint: checkpoint/ gone,
-# the new one still in checkpoint.tmp/; --resume takes checkpoint.previous/.
-mv "$work/C1/checkpoint" "$work/C1/checkpoint.tmp"
+# As if killed between the two renames of a checkpoint's commit: the last
+# complete checkpoint already renamed to checkpoint.previous/, checkpoint/
+# not yet there; --resume must take checkpoint.previous/. Built from the
+# last complete checkpoint, not by deleting checkpoint/: the kill may itself
+# have landed inside a commit, after checkpoint.previous/ was removed and
+# before checkpoint/ was renamed (then checkpoint/ is the only complete one),
+# or between the renames (then this state is already there).
+if [ -d "$work/C1/checkpoint" ]; then
+  rm -rf "$work/C1/checkpoint.previous"
+  mv "$work/C1/checkpoint" "$work/C1/checkpoint.previous"
+fi
 "${mpi[@]}" -np 2 "$exe" --resume "$work/B2/checkpoint" > B2.out 2>&1 || { echo "FAILED: resume on 2"; cat B2.out; fail=1; }
 compare "2 ranks, resumed on 2" A2.out B2.out 1e-10
 cmp -s "$work/A2/cells.csv" "$work/B2/cells.csv" \
