@@ -1,19 +1,26 @@
 #!/usr/bin/env bash
 # The 3D capsule in simple shear (issue 11; doc/capsule_shear_3d.md): runs
-# prm/validation/capsule_shear_3d.prm (neo-Hookean, viscosity ratio 1, an 8R
-# box with walls, periodic in x and z, Re = 0.1) at each capillary number
+# prm/validation/capsule_shear_3d.prm (neo-Hookean, an 8R box with walls,
+# periodic in x and z, Re = 0.1; viscosity ratio 1 unless --viscosity-ratio
+# sets the cytoplasm's viscosity lambda mu) at each capillary number
 # Ca = mu k R / E_s (E_s = Eh = 3 G_s, Ramanujan & Pozrikidis's convention),
-# and prints per run: Ca, finest level, surface subdivisions, DoFs at the end,
-# steps, wall time, D12 and theta/pi at the end time, and D12 against the
-# steady values of doc/data/capsule3d_reference.csv (Ramanujan & Pozrikidis
-# 1998; Doddi & Bagchi 2008; 25/4 Ca). Runs in parallel, `--jobs` at a time
-# (one core each); a finished run is not repeated (delete its folder).
+# and prints per run: Ca, lambda, finest level, surface subdivisions, DoFs at
+# the end, steps, wall time, D12 and theta/pi at the end time, and D12
+# against the steady values of doc/data/capsule3d_reference.csv (Ramanujan
+# & Pozrikidis 1998; Doddi & Bagchi 2008, both at lambda = 1; 25/4 Ca, the
+# small-deformation limit at any lambda, Barthes-Biesel & Rallison 1981).
+# Runs in parallel, `--jobs` at a time (one core each); a finished run is not
+# repeated (delete its folder).
 #   benchmarks/capsule_shear_3d.sh [--build DIR] [--work DIR] [--level L]
-#       [--subdivisions S] [--end-time T] [--jobs N] CA...
+#       [--subdivisions S] [--end-time T] [--viscosity-ratio LAMBDA]
+#       [--indicator NAME] [--jobs N] CA...
+# (--indicator: `front coupling/indicator`, which gives the cytoplasm its
+# viscosity at lambda != 1; the default `smoothed distance`.)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=$here/build work=$here/results/capsule_shear_3d
-level=2 subdivisions=3 end_time=6 jobs=2 cas=()
+level=2 subdivisions=3 end_time=6 lambda=1 indicator="smoothed distance" jobs=2
+cas=()
 while [ $# -gt 0 ]; do
   case $1 in
     --build) build=$2; shift 2 ;;
@@ -21,6 +28,8 @@ while [ $# -gt 0 ]; do
     --level) level=$2; shift 2 ;;
     --subdivisions) subdivisions=$2; shift 2 ;;
     --end-time) end_time=$2; shift 2 ;;
+    --viscosity-ratio) lambda=$2; shift 2 ;;
+    --indicator) indicator=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     *) cas+=("$1"); shift ;;
   esac
@@ -30,8 +39,17 @@ exe=$(cd "$build" && pwd)/cellfront
 mkdir -p "$work"
 work=$(cd "$work" && pwd)
 
+# A run's name; lambda = 1 keeps the names of the runs made before the option.
+label_of() { # Ca
+  local l="ca$1-L$level-s$subdivisions-t$end_time"
+  [ "$lambda" = 1 ] || l="$l-lambda$lambda"
+  [ "$indicator" = "smoothed distance" ] || l="$l-${indicator// /_}"
+  echo "$l"
+}
+
 run() { # Ca
-  local ca=$1 label="ca$1-L$level-s$subdivisions-t$end_time"
+  local ca=$1 label
+  label=$(label_of "$ca")
   [ -f "$work/$label.wall" ] && return
   local eh
   eh=$(awk -v c="$ca" 'BEGIN { printf "%.10g", 1 / c }')
@@ -43,6 +61,10 @@ end
 subsection cells
   set surface subdivisions = $subdivisions
   set membrane stiffness   = $eh
+  set cytoplasm viscosity  = $lambda
+end
+subsection front coupling
+  set indicator = $indicator
 end
 subsection simulation control
   set end time          = $end_time
@@ -62,26 +84,33 @@ for ca in "${cas[@]}"; do
 done
 wait
 
-printf "%-6s %5s %4s %8s %6s %8s %7s %8s %7s %7s %7s %9s %9s\n" Ca level s dofs steps wall_s D12 theta/pi RP1998 DB2008 25/4Ca vs_RP1998 vs_DB2008
+printf "%-6s %6s %5s %4s %8s %6s %8s %7s %8s %7s %7s %7s %9s %9s\n" Ca lambda level s dofs steps wall_s D12 theta/pi RP1998 DB2008 25/4Ca vs_RP1998 vs_DB2008
 for ca in "${cas[@]}"; do
-  label="ca$ca-L$level-s$subdivisions-t$end_time"
+  label=$(label_of "$ca")
   log=$work/$label.log
   if [ -f "$work/$label.failed" ]; then
     echo "$ca: $(cat "$work/$label.failed")"; continue
   fi
-  awk -v ca="$ca" -v level="$level" -v s="$subdivisions" '
+  # D12 and theta/pi from the last row of cells.csv (more digits than the
+  # log's summary line, which is the fallback).
+  csv=$work/$label/cells.csv last=
+  [ -f "$csv" ] && last=$(tail -n 1 "$csv")
+  awk -v ca="$ca" -v lambda="$lambda" -v level="$level" -v s="$subdivisions" -v last="$last" '
     FNR == 1 { file++ }
+    # The published values are at lambda = 1; the limit 25/4 Ca at any lambda.
     file == 1 && /^[0-9]/ { split($0, f, ","); if (f[1] + 0 == ca + 0) {
-        rp = f[2]; db = f[5]; sd = f[8] } }
+        if (lambda + 0 == 1) { rp = f[2]; db = f[5] }; sd = f[8] } }
     file == 2 && /^cell 0 at t/ { match($0, /D12 = [0-9.]+/); D = substr($0, RSTART + 6, RLENGTH - 6)
         match($0, /theta\/pi = [-0-9.]+/); th = substr($0, RSTART + 11, RLENGTH - 11) }
     file == 2 && /^Cycle 0: [0-9]+ steps/ { steps = $3
         for (i = 1; i < NF; i++) if ($(i + 1) == "dofs,") dofs = $i
         wall = sprintf("%.0f", $(NF - 1)) }
     END {
+      if (last != "") { split(last, r, ","); D = sprintf("%.5f", r[10]); th = sprintf("%.4f", r[11] / atan2(0, -1)) }
+      if (sd == "") sd = sprintf("%.4g", 6.25 * ca)
       vrp = rp == "" ? "-" : sprintf("%+.1f%%", 100 * (D - rp) / rp)
       vdb = db == "" ? "-" : sprintf("%+.1f%%", 100 * (D - db) / db)
-      printf "%-6s %5s %4s %8s %6s %8s %7s %8s %7s %7s %7s %9s %9s\n", ca, level, s, dofs, steps, wall, D, th,
+      printf "%-6s %6s %5s %4s %8s %6s %8s %7s %8s %7s %7s %7s %9s %9s\n", ca, lambda, level, s, dofs, steps, wall, D, th,
         rp == "" ? "-" : rp, db == "" ? "-" : db, sd, vrp, vdb }' \
     "$here/doc/data/capsule3d_reference.csv" "$log"
 done
