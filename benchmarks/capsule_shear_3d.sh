@@ -92,22 +92,19 @@ for ca in "${cas[@]}"; do
     echo "$ca: $(cat "$work/$label.failed")"; continue
   fi
   # D12 and theta/pi from the last row of cells.csv (more digits than the
-  # log's summary line, which is the fallback).
-  csv=$work/$label/cells.csv last=
-  [ -f "$csv" ] && last=$(tail -n 1 "$csv")
+  # log's summary line); DoFs, steps and wall time from the log.
+  last=$(tail -n 1 "$work/$label/cells.csv")
   awk -v ca="$ca" -v lambda="$lambda" -v level="$level" -v s="$subdivisions" -v last="$last" '
     FNR == 1 { file++ }
     # The published values are at lambda = 1; the limit 25/4 Ca at any lambda.
-    file == 1 && /^[0-9]/ { split($0, f, ","); if (f[1] + 0 == ca + 0) {
-        if (lambda + 0 == 1) { rp = f[2]; db = f[5] }; sd = f[8] } }
-    file == 2 && /^cell 0 at t/ { match($0, /D12 = [0-9.]+/); D = substr($0, RSTART + 6, RLENGTH - 6)
-        match($0, /theta\/pi = [-0-9.]+/); th = substr($0, RSTART + 11, RLENGTH - 11) }
+    file == 1 && /^[0-9]/ { split($0, f, ","); if (f[1] + 0 == ca + 0 && lambda + 0 == 1) {
+        rp = f[2]; db = f[5] } }
     file == 2 && /^Cycle 0: [0-9]+ steps/ { steps = $3
         for (i = 1; i < NF; i++) if ($(i + 1) == "dofs,") dofs = $i
         wall = sprintf("%.0f", $(NF - 1)) }
     END {
-      if (last != "") { split(last, r, ","); D = sprintf("%.5f", r[10]); th = sprintf("%.4f", r[11] / atan2(0, -1)) }
-      if (sd == "") sd = sprintf("%.4g", 6.25 * ca)
+      split(last, r, ","); D = sprintf("%.5f", r[10]); th = sprintf("%.4f", r[11] / atan2(0, -1))
+      sd = sprintf("%.4g", 6.25 * ca)
       vrp = rp == "" ? "-" : sprintf("%+.1f%%", 100 * (D - rp) / rp)
       vdb = db == "" ? "-" : sprintf("%+.1f%%", 100 * (D - db) / db)
       printf "%-6s %6s %5s %4s %8s %6s %8s %7s %8s %7s %7s %7s %9s %9s\n", ca, lambda, level, s, dofs, steps, wall, D, th,
