@@ -58,6 +58,7 @@ set(CELLFRONT_MATRIX_FREE_FLAGS "-march=native" CACHE STRING
 separate_arguments(_matrix_free_flags UNIX_COMMAND "${CELLFRONT_MATRIX_FREE_FLAGS}")
 set_property(SOURCE
   ${CMAKE_SOURCE_DIR}/source/flow/momentum_operator.cc
+  ${CMAKE_SOURCE_DIR}/source/flow/matrix_free_rhs.cc
   ${CMAKE_SOURCE_DIR}/source/core/matrix_free_instantiations.cc
   ${CMAKE_SOURCE_DIR}/source/core/matrix_free_face_instantiations.cc
   APPEND PROPERTY COMPILE_OPTIONS ${_matrix_free_flags})

@@ -55,7 +55,15 @@ namespace cellfront
       coarse_size = n_coarse_rows;
       fine_constraints
         = homogeneous(dofs.velocity_constraints, dofs.velocity_relevant);
-      fine.reinit(mapping, dofs.velocity, fine_constraints, do_nothing_sides);
+      // The pressure beside the velocity: MatrixFreeRhs evaluates the
+      // step's right-hand sides on the fine operator's cells and
+      // coefficients.
+      fine.reinit(mapping,
+                  dofs.velocity,
+                  fine_constraints,
+                  do_nothing_sides,
+                  {{&dofs.pressure, &dofs.increment_constraints},
+                   {&dofs.pressure, &dofs.pressure_constraints}});
       smoothing_operator.reinit(mapping,
                                 dofs.velocity,
                                 fine_constraints,

@@ -1,9 +1,11 @@
 #include <cellfront/flow/material_model.h>
 #include <cellfront/flow/momentum_operator.h>
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
 
 #include <algorithm>
+#include <limits>
 #include <memory>
 #include <tuple>
 #include <type_traits>
@@ -46,7 +48,8 @@ namespace cellfront
     MomentumOperator<dim>::reinit(const Mapping<dim>              &mapping,
                                   const DoFHandler<dim>           &dof_handler,
                                   const AffineConstraints<double> &constraints,
-                                  const std::vector<types::boundary_id> &sides)
+                                  const std::vector<types::boundary_id> &sides,
+                                  const std::vector<ExtraSpace> &extra_spaces)
     {
       do_nothing_sides = sides;
       typename MatrixFreeType::AdditionalData data;
@@ -65,13 +68,22 @@ namespace cellfront
           data.mapping_update_flags_boundary_faces = face_flags;
           data.mapping_update_flags_faces_by_cells = face_flags;
         }
+      std::vector<const DoFHandler<dim> *>           dof_handlers{&dof_handler};
+      std::vector<const AffineConstraints<double> *> all_constraints{
+        &constraints};
+      for (const auto &space : extra_spaces)
+        {
+          dof_handlers.push_back(space.dof_handler);
+          all_constraints.push_back(space.constraints);
+        }
       matrix_free.reinit(mapping,
-                         dof_handler,
-                         constraints,
+                         dof_handlers,
+                         all_constraints,
                          QGauss<1>(dof_handler.get_fe().degree + 1),
                          data);
       reaction.reinit(0, 0);
       viscosity.reinit(0, 0);
+      rho_table.reinit(0, 0);
       face_viscosity.clear();
       batch_changed.clear();
       diagonal_parts.clear();
@@ -100,7 +112,9 @@ namespace cellfront
         {
           reaction.reinit(n_batches, n_q);
           viscosity.reinit(n_batches, n_q);
+          rho_table.reinit(n_batches, n_q);
         }
+      double local_min_density = std::numeric_limits<double>::max();
 
       std::vector<Point<dim>> points(n_q);
       std::vector<double>     rho, mu;
@@ -127,6 +141,8 @@ namespace cellfront
                     batch_changed[batch] = true;
                   reaction(batch, q)[lane]  = r;
                   viscosity(batch, q)[lane] = mu[q];
+                  rho_table(batch, q)[lane] = rho[q];
+                  local_min_density = std::min(local_min_density, rho[q]);
                 }
             }
           // The empty lanes of the last batch take the first lane's values,
@@ -136,8 +152,12 @@ namespace cellfront
               {
                 reaction(batch, q)[lane]  = reaction(batch, q)[0];
                 viscosity(batch, q)[lane] = viscosity(batch, q)[0];
+                rho_table(batch, q)[lane] = rho_table(batch, q)[0];
               }
         }
+      min_density
+        = Utilities::MPI::min(local_min_density,
+                              matrix_free.get_dof_handler().get_communicator());
 
       face_viscosity.clear();
       face_row.reinit(n_batches, GeometryInfo<dim>::faces_per_cell);
@@ -289,6 +309,49 @@ namespace cellfront
       });
       for (const unsigned int i : matrix_free.get_constrained_dofs())
         dst.local_element(i) = src.local_element(i);
+    }
+
+
+
+    template <int dim>
+    template <int degree>
+    void
+    MomentumOperator<dim>::subtract_plain_cells(
+      const MatrixFreeType                        &data,
+      VectorType                                  &dst,
+      const VectorType                            &src,
+      const std::pair<unsigned int, unsigned int> &batches) const
+    {
+      CellEvaluation<degree> phi(data);
+      for (unsigned int batch = batches.first; batch < batches.second; ++batch)
+        {
+          phi.reinit(batch);
+          phi.read_dof_values_plain(src);
+          apply_local(phi);
+          for (unsigned int i = 0; i < phi.dofs_per_cell; ++i)
+            phi.begin_dof_values()[i] = -phi.begin_dof_values()[i];
+          phi.distribute_local_to_global(dst);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    MomentumOperator<dim>::subtract_plain(const VectorType &u,
+                                          VectorType       &dst) const
+    {
+      Assert(reaction.size(0) == matrix_free.n_cell_batches(),
+             ExcMessage("MomentumOperator::subtract_plain() before "
+                        "set_coefficients()."));
+      with_degree([&](auto degree) {
+        matrix_free.cell_loop(&MomentumOperator::template subtract_plain_cells<
+                                decltype(degree)::value>,
+                              this,
+                              dst,
+                              u,
+                              false);
+      });
     }
 
 

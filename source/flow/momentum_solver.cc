@@ -78,6 +78,19 @@ namespace cellfront
 
 
     template <int dim>
+    const MomentumOperator<dim> &
+    MomentumSolver<dim>::matrix_free_operator() const
+    {
+      AssertThrow(multigrid,
+                  ExcMessage("MomentumSolver::matrix_free_operator(): the "
+                             "momentum preconditioner is not the matrix-free "
+                             "multigrid."));
+      return multigrid->fine_operator();
+    }
+
+
+
+    template <int dim>
     void
     MomentumSolver<dim>::build_multigrid()
     {

@@ -29,6 +29,7 @@ namespace cellfront
       TimerOutput                               &timer)
       : parameters(parameters)
       , material(material)
+      , body_force(body_force)
       , timer(timer)
       , dofs(triangulation, boundary_conditions, parameters.velocity_degree)
       , momentum_matrix(dofs)
@@ -158,31 +159,64 @@ namespace cellfront
       }
 
       // A new operator (matrix or matrix-free coefficients) when the mesh,
-      // rho, mu, dt or an implicit convection field change. The matrix-free
-      // path takes the right-hand side alone from the assembler.
+      // rho, mu, dt or an implicit convection field change.
       const bool matrix_free = parameters.matrix_free_momentum(dim);
       const bool new_operator
         = !momentum_matrix.valid || !material.constant()
           || parameters.convection == FlowParameters::Convection::semi_implicit
           || std::abs(momentum_matrix.mass_coefficient - alpha0 / dt)
                > 1e-12 * alpha0 / dt;
-      momentum_assembler.assemble(new_operator && !matrix_free,
-                                  c,
-                                  dt,
-                                  new_time,
-                                  history,
-                                  front_forces,
-                                  momentum_matrix,
-                                  momentum_rhs);
+      const double mass_coefficient = alpha0 / dt;
+      // The matrix-free path sets its operator's coefficients first and
+      // evaluates both right-hand sides with them (MatrixFreeRhs): the
+      // material is evaluated once per step.
+      const bool matrix_free_rhs_used
+        = matrix_free
+          && MatrixFreeRhs<dim>::supports_degree(dofs.fe_velocity.degree);
+      if (new_operator && matrix_free)
+        momentum_solver.set_operator(material,
+                                     new_time,
+                                     mass_coefficient,
+                                     !momentum_matrix.valid);
+      bool symmetric;
+      if (matrix_free_rhs_used)
+        {
+          {
+            TimerOutput::Scope scope(timer, "assemble momentum");
+            matrix_free_rhs.momentum(
+              momentum_solver.matrix_free_operator(),
+              dofs,
+              c,
+              dt,
+              new_time,
+              history,
+              parameters.convection
+                == FlowParameters::Convection::explicit_extrapolated,
+              body_force,
+              momentum_rhs);
+          }
+          ForceTerm<dim>::add_front_forces(front_forces,
+                                           dofs.velocity_constraints,
+                                           momentum_rhs,
+                                           timer);
+          momentum_rhs.compress(VectorOperation::add);
+          symmetric = momentum_solver.matrix_free_operator().symmetric();
+        }
+      else
+        {
+          momentum_assembler.assemble(new_operator && !matrix_free,
+                                      c,
+                                      dt,
+                                      new_time,
+                                      history,
+                                      front_forces,
+                                      momentum_matrix,
+                                      momentum_rhs);
+          symmetric = momentum_assembler.symmetric();
+        }
       if (new_operator)
         {
-          const double mass_coefficient = alpha0 / dt;
-          if (matrix_free)
-            momentum_solver.set_operator(material,
-                                         new_time,
-                                         mass_coefficient,
-                                         !momentum_matrix.valid);
-          else
+          if (!matrix_free)
             momentum_solver.matrix_assembled(momentum_matrix.matrix,
                                              !momentum_matrix.valid,
                                              mass_coefficient);
@@ -200,13 +234,11 @@ namespace cellfront
           u_new.sadd(c.extrapolation_n, c.extrapolation_nm1, u_old);
         }
       if (matrix_free)
-        momentum_solver.solve(momentum_rhs,
-                              momentum_assembler.symmetric(),
-                              u_new);
+        momentum_solver.solve(momentum_rhs, symmetric, u_new);
       else
         momentum_solver.solve(momentum_matrix.matrix,
                               momentum_rhs,
-                              momentum_assembler.symmetric(),
+                              symmetric,
                               u_new);
       AssertThrow(std::isfinite(u_new.l2_norm()),
                   ExcMessage("The velocity became non-finite at step "
@@ -219,14 +251,35 @@ namespace cellfront
                                dofs.mpi_communicator);
       u_new_ghosted = u_new;
 
-      const double chi = momentum_assembler.minimal_density();
-      VectorType   phi, p_new;
-      pressure_projection.project(u_new_ghosted,
-                                  -alpha0 * chi / dt,
-                                  new_time,
-                                  history.pressure_n,
-                                  phi,
-                                  p_new);
+      VectorType phi, p_new;
+      if (matrix_free_rhs_used)
+        {
+          const MomentumOperator<dim> &op
+            = momentum_solver.matrix_free_operator();
+          pressure_projection.project(
+            u_new_ghosted,
+            -alpha0 * op.minimal_density() / dt,
+            new_time,
+            history.pressure_n,
+            phi,
+            p_new,
+            [&](const VectorType &u,
+                const double      factor,
+                VectorType       &increment_rhs,
+                VectorType       *rotational_rhs) {
+              matrix_free_rhs
+                .divergence(op, dofs, u, factor, increment_rhs, rotational_rhs);
+            });
+        }
+      else
+        pressure_projection.project(u_new_ghosted,
+                                    -alpha0
+                                      * momentum_assembler.minimal_density()
+                                      / dt,
+                                    new_time,
+                                    history.pressure_n,
+                                    phi,
+                                    p_new);
 
       // Diagnostics of the step, then rotate the history.
       {

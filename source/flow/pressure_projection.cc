@@ -105,17 +105,19 @@ namespace cellfront
 
     template <int dim>
     void
-    PressureProjection<dim>::project(const VectorType &velocity,
-                                     const double      factor,
-                                     const double      time,
-                                     const VectorType &pressure_n,
-                                     VectorType       &phi,
-                                     VectorType       &p_new)
+    PressureProjection<dim>::project(const VectorType      &velocity,
+                                     const double           factor,
+                                     const double           time,
+                                     const VectorType      &pressure_n,
+                                     VectorType            &phi,
+                                     VectorType            &p_new,
+                                     const DivergenceTerms &divergence_terms)
     {
       VectorType increment_rhs, rotational_rhs;
       assemble_divergence_terms(velocity,
                                 factor,
                                 time,
+                                divergence_terms,
                                 increment_rhs,
                                 parameters.rotational ? &rotational_rhs :
                                                         nullptr);
@@ -174,17 +176,61 @@ namespace cellfront
     template <int dim>
     void
     PressureProjection<dim>::assemble_divergence_terms(
-      const VectorType &velocity,
-      const double      factor,
-      const double      time,
-      VectorType       &increment_rhs,
-      VectorType       *rotational_rhs)
+      const VectorType      &velocity,
+      const double           factor,
+      const double           time,
+      const DivergenceTerms &divergence_terms,
+      VectorType            &increment_rhs,
+      VectorType            *rotational_rhs)
     {
       TimerOutput::Scope scope(timer, "assemble pressure");
       increment_rhs.reinit(dofs.pressure_owned, dofs.mpi_communicator);
       if (rotational_rhs)
         rotational_rhs->reinit(dofs.pressure_owned, dofs.mpi_communicator);
+      if (divergence_terms)
+        divergence_terms(velocity, factor, increment_rhs, rotational_rhs);
+      else
+        assemble_divergence_cells(velocity,
+                                  factor,
+                                  time,
+                                  increment_rhs,
+                                  rotational_rhs);
+      increment_rhs.compress(VectorOperation::add);
+      if (rotational_rhs)
+        rotational_rhs->compress(VectorOperation::add);
 
+      // Without an open side the Neumann problem is singular: make the
+      // right-hand side orthogonal to the constants on the free dofs.
+      if (dofs.boundary_conditions.pressure_has_null_space())
+        {
+          double       sum   = 0.;
+          unsigned int count = 0;
+          for (const auto i : dofs.pressure_owned)
+            if (!dofs.increment_constraints.is_constrained(i))
+              {
+                sum += increment_rhs(i);
+                ++count;
+              }
+          sum   = Utilities::MPI::sum(sum, dofs.mpi_communicator);
+          count = Utilities::MPI::sum(count, dofs.mpi_communicator);
+          for (const auto i : dofs.pressure_owned)
+            if (!dofs.increment_constraints.is_constrained(i))
+              increment_rhs(i) -= sum / count;
+          increment_rhs.compress(VectorOperation::insert);
+        }
+    }
+
+
+
+    template <int dim>
+    void
+    PressureProjection<dim>::assemble_divergence_cells(
+      const VectorType &velocity,
+      const double      factor,
+      const double      time,
+      VectorType       &increment_rhs,
+      VectorType       *rotational_rhs) const
+    {
       const QGauss<dim> quadrature(dofs.fe_velocity.degree + 1);
       FEValues<dim>     fe_values(dofs.fe_velocity,
                               quadrature,
@@ -232,29 +278,6 @@ namespace cellfront
                 indices,
                 *rotational_rhs);
           }
-      increment_rhs.compress(VectorOperation::add);
-      if (rotational_rhs)
-        rotational_rhs->compress(VectorOperation::add);
-
-      // Without an open side the Neumann problem is singular: make the
-      // right-hand side orthogonal to the constants on the free dofs.
-      if (dofs.boundary_conditions.pressure_has_null_space())
-        {
-          double       sum   = 0.;
-          unsigned int count = 0;
-          for (const auto i : dofs.pressure_owned)
-            if (!dofs.increment_constraints.is_constrained(i))
-              {
-                sum += increment_rhs(i);
-                ++count;
-              }
-          sum   = Utilities::MPI::sum(sum, dofs.mpi_communicator);
-          count = Utilities::MPI::sum(count, dofs.mpi_communicator);
-          for (const auto i : dofs.pressure_owned)
-            if (!dofs.increment_constraints.is_constrained(i))
-              increment_rhs(i) -= sum / count;
-          increment_rhs.compress(VectorOperation::insert);
-        }
     }
 
 

@@ -51,15 +51,26 @@ namespace cellfront
       using MatrixFreeType
         = dealii::MatrixFree<dim, double, core::VectorizedDouble>;
 
+      /// A further space on the same mesh that right-hand sides evaluated
+      /// with the operator's coefficients need (MatrixFreeRhs: the pressure
+      /// with the increment's and its own constraints), as the MatrixFree's
+      /// dof index 1, 2, ... in the order given.
+      struct ExtraSpace
+      {
+        const dealii::DoFHandler<dim>           *dof_handler;
+        const dealii::AffineConstraints<double> *constraints;
+      };
+
       /// For the velocity dofs and their constraints (hanging nodes,
       /// Dirichlet sides, periodicity; inhomogeneities are ignored), with the
-      /// do-nothing sides `do_nothing_sides`.
+      /// do-nothing sides `do_nothing_sides` and the spaces `extra_spaces`.
       void
       reinit(const dealii::Mapping<dim>                    &mapping,
              const dealii::DoFHandler<dim>                 &dof_handler,
              const dealii::AffineConstraints<double>       &constraints,
              const std::vector<dealii::types::boundary_id> &do_nothing_sides
-             = {});
+             = {},
+             const std::vector<ExtraSpace> &extra_spaces = {});
 
       /// rho alpha0/dt and mu from the material at `time`, at every
       /// quadrature point (and mu at the do-nothing faces' points), for the
@@ -76,6 +87,34 @@ namespace cellfront
       /// ones (the identity there, as for a Dirichlet row).
       void
       vmult(VectorType &dst, const VectorType &src) const;
+
+      /// dst -= A u on the unconstrained dofs, with u read as it is on every
+      /// cell dof, constrained or not (no constraint applied on reading):
+      /// for u holding the Dirichlet values on the constrained dofs and 0
+      /// elsewhere, the Dirichlet values' part of the right-hand side, as
+      /// AffineConstraints::distribute_local_to_global() with the cell
+      /// matrix gives it. u must have its ghost values.
+      void
+      subtract_plain(const VectorType &u, VectorType &dst) const;
+
+      /// Of the last set_coefficients(), per cell batch and quadrature
+      /// point: rho, and mu; the smallest rho at a quadrature point of any
+      /// rank.
+      const core::VectorizedDouble &
+      point_density(const unsigned int batch, const unsigned int q) const
+      {
+        return rho_table(batch, q);
+      }
+      const core::VectorizedDouble &
+      point_viscosity(const unsigned int batch, const unsigned int q) const
+      {
+        return viscosity(batch, q);
+      }
+      double
+      minimal_density() const
+      {
+        return min_density;
+      }
 
       /// The diagonal of the operator with the constraints applied (1 on
       /// the constrained dofs), as vmult() applies it. Each cell's part is
@@ -157,6 +196,15 @@ namespace cellfront
                   const VectorType                            &src,
                   const std::pair<unsigned int, unsigned int> &batches) const;
 
+      /// apply_cells() reading src without constraints, into -dst.
+      template <int degree>
+      void
+      subtract_plain_cells(
+        const MatrixFreeType                        &data,
+        VectorType                                  &dst,
+        const VectorType                            &src,
+        const std::pair<unsigned int, unsigned int> &batches) const;
+
       /// cell_matrix(cell, matrix, dof_indices) for every locally owned
       /// cell of the batches that `selected` takes (all without it), with
       /// its matrix of the operator in the element's numbering (constraints
@@ -176,8 +224,9 @@ namespace cellfront
 
       MatrixFreeType                          matrix_free;
       std::vector<dealii::types::boundary_id> do_nothing_sides;
-      /// Per cell batch and quadrature point: rho alpha0/dt and mu.
-      dealii::Table<2, core::VectorizedDouble> reaction, viscosity;
+      /// Per cell batch and quadrature point: rho alpha0/dt, mu and rho.
+      dealii::Table<2, core::VectorizedDouble> reaction, viscosity, rho_table;
+      double                                   min_density = 1.;
       /// Per cell batch and face: the row of face_viscosity with mu at the
       /// face's points (0 in lanes whose face is not on a do-nothing side),
       /// or -1 where no lane's face is.

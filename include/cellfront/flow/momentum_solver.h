@@ -23,6 +23,8 @@ namespace cellfront
     class MaterialModel;
     template <int dim>
     class MomentumMultigrid;
+    template <int dim>
+    class MomentumOperator;
 
     /**
      * The momentum solve: CG (symmetric operator) or right-preconditioned
@@ -84,6 +86,11 @@ namespace cellfront
       /// apply the velocity constraints. Throws if it fails.
       void
       solve(const VectorType &rhs, const bool symmetric, VectorType &solution);
+
+      /// Matrix-free: the operator of the last set_operator() (its
+      /// MatrixFree and coefficients serve MatrixFreeRhs).
+      const MomentumOperator<dim> &
+      matrix_free_operator() const;
 
       unsigned int
       iterations() const

@@ -3,6 +3,7 @@
 #include <cellfront/flow/flow_dofs.h>
 #include <cellfront/flow/force_term.h>
 #include <cellfront/flow/history_transfer.h>
+#include <cellfront/flow/matrix_free_rhs.h>
 #include <cellfront/flow/momentum_assembler.h>
 #include <cellfront/flow/momentum_matrix.h>
 #include <cellfront/flow/momentum_solver.h>
@@ -288,6 +289,7 @@ namespace cellfront
     private:
       const FlowParameters     &parameters;
       const MaterialModel<dim> &material;
+      dealii::Function<dim>    *body_force;
       dealii::TimerOutput      &timer;
 
       FlowDoFs<dim>           dofs;
@@ -297,7 +299,9 @@ namespace cellfront
       MomentumAssembler<dim>  momentum_assembler;
       MomentumSolver<dim>     momentum_solver;
       PressureProjection<dim> pressure_projection;
-      VectorType              momentum_rhs;
+      /// The right-hand sides on the matrix-free path.
+      MatrixFreeRhs<dim> matrix_free_rhs;
+      VectorType         momentum_rhs;
 
       /// Counts setup_dofs() calls and mesh changes, to refuse stale States.
       unsigned int                       mesh_version = 0;

@@ -8,6 +8,8 @@
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 
+#include <functional>
+
 namespace cellfront
 {
   namespace flow
@@ -39,16 +41,24 @@ namespace cellfront
       void
       reinit();
 
+      /// The divergence terms' cell sums computed elsewhere (MatrixFreeRhs):
+      /// (u, factor, increment_rhs, rotational_rhs or nullptr), into the
+      /// locally owned vectors, before their compress().
+      using DivergenceTerms = std::function<
+        void(const VectorType &, const double, VectorType &, VectorType *)>;
+
       /// From the momentum solution u~^{n+1} (ghosted) at `time`: the
       /// increment phi for factor = -alpha0 chi / dt and the new pressure
-      /// from p^n (both locally owned).
+      /// from p^n (both locally owned). The divergence terms by
+      /// `divergence_terms` if given, else assembled with FEValues.
       void
-      project(const VectorType &velocity,
-              const double      factor,
-              const double      time,
-              const VectorType &pressure_n,
-              VectorType       &increment,
-              VectorType       &pressure);
+      project(const VectorType      &velocity,
+              const double           factor,
+              const double           time,
+              const VectorType      &pressure_n,
+              VectorType            &increment,
+              VectorType            &pressure,
+              const DivergenceTerms &divergence_terms = {});
 
       /// CG iterations of the last increment solve.
       unsigned int
@@ -62,11 +72,20 @@ namespace cellfront
       /// pressure increment and, if wanted, (mu div u, q) for the rotational
       /// correction, in one pass over the cells.
       void
-      assemble_divergence_terms(const VectorType &velocity,
+      assemble_divergence_terms(const VectorType      &velocity,
+                                const double           factor,
+                                const double           time,
+                                const DivergenceTerms &divergence_terms,
+                                VectorType            &increment_rhs,
+                                VectorType            *rotational_rhs);
+      /// The same with FEValues, cell by cell, before the compress().
+      void
+      assemble_divergence_cells(const VectorType &velocity,
                                 const double      factor,
                                 const double      time,
                                 VectorType       &increment_rhs,
-                                VectorType       *rotational_rhs);
+                                VectorType       *rotational_rhs) const;
+
       unsigned int
       solve_cg(const dealii::TrilinosWrappers::SparseMatrix    &matrix,
                const dealii::TrilinosWrappers::PreconditionAMG &preconditioner,
