@@ -64,6 +64,15 @@ namespace cellfront
         "needs clearly more iterations rebuilds it anyway.",
         this->prm,
         Patterns::Double(0., 10.));
+      add_parameter("momentum smoother degree",
+                    momentum_smoother_degree,
+                    "Matrix-free multigrid: the degree of its Chebyshev "
+                    "smoother (that many operator applications before and "
+                    "after the coarse level). 0: by dimension, the fastest "
+                    "of doc/benchmarks/momentum_multigrid.md ('The Chebyshev "
+                    "degree').",
+                    this->prm,
+                    Patterns::Integer(0, 12));
       add_parameter("momentum AMG coarse size",
                     momentum_coarse_size,
                     "ML coarsens the momentum operator until a level has at "
@@ -103,10 +112,11 @@ namespace cellfront
         "momentum preconditioner",
         momentum_preconditioner,
         "The momentum solve's preconditioner. 'automatic': 'matrix-free "
-        "multigrid' in 3D with convection 'none' or 'explicit', 'AMG' "
-        "otherwise (in 3D the matrix-free path is about twice as fast and "
-        "holds a third of the memory; in 2D it is about 5% slower: "
-        "doc/benchmarks/momentum_multigrid.md). 'AMG': ML AMG on the assembled "
+        "multigrid' with convection 'none' or 'explicit', 'AMG' with "
+        "'semi-implicit' (the matrix-free path, with its right-hand sides "
+        "evaluated without a matrix too, is about 2.5 times as fast in 3D "
+        "and holds a third of the memory; in 2D it is about 1.1 times as "
+        "fast: doc/benchmarks/momentum_multigrid.md). 'AMG': ML AMG on the assembled "
         "momentum matrix (the entries 'momentum AMG ...' and 'momentum "
         "matrix assembly' apply). 'matrix-free multigrid': no momentum "
         "matrix; the operator is applied cell by cell (sum factorization), "
@@ -153,11 +163,21 @@ namespace cellfront
 
 
 
+    unsigned int
+    FlowParameters::smoother_degree(const unsigned int dim) const
+    {
+      if (momentum_smoother_degree > 0)
+        return momentum_smoother_degree;
+      return dim == 2 ? 2 : 4;
+    }
+
+
+
     bool
     FlowParameters::matrix_free_momentum(const unsigned int dim) const
     {
       if (momentum_preconditioner == "automatic")
-        return dim == 3 && convection != Convection::semi_implicit;
+        return convection != Convection::semi_implicit;
       return momentum_preconditioner == "matrix-free multigrid";
     }
   } // namespace flow

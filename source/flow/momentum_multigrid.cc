@@ -36,9 +36,8 @@ namespace cellfront
         return result;
       }
 
-      // Smoothing degree and range of the Chebyshev smoother: step-75's
-      // (the eigenvalues in [lambda_max / 20, 1.2 lambda_max] are damped).
-      constexpr unsigned int chebyshev_degree    = 4;
+      // Smoothing range of the Chebyshev smoother: step-75's (the
+      // eigenvalues in [lambda_max / 20, 1.2 lambda_max] are damped).
       constexpr double       smoothing_range     = 20.;
       constexpr unsigned int eigenvalue_estimate = 20;
     } // namespace
@@ -50,9 +49,11 @@ namespace cellfront
     MomentumMultigrid<dim>::reinit(
       const FlowDoFs<dim>                   &dofs,
       const std::vector<types::boundary_id> &do_nothing_sides,
-      const unsigned int                     n_coarse_rows)
+      const unsigned int                     n_coarse_rows,
+      const unsigned int                     chebyshev_degree)
     {
-      coarse_size = n_coarse_rows;
+      coarse_size     = n_coarse_rows;
+      smoother_degree = chebyshev_degree;
       fine_constraints
         = homogeneous(dofs.velocity_constraints, dofs.velocity_relevant);
       // The pressure beside the velocity: MatrixFreeRhs evaluates the
@@ -147,7 +148,7 @@ namespace cellfront
       for (auto &d : inverse_diagonal->get_vector())
         d = 1. / d;
       typename Smoother::AdditionalData data;
-      data.degree              = chebyshev_degree;
+      data.degree              = smoother_degree;
       data.smoothing_range     = smoothing_range;
       data.eig_cg_n_iterations = eigenvalue_estimate;
       data.preconditioner      = inverse_diagonal;

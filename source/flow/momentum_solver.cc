@@ -52,7 +52,8 @@ namespace cellfront
             multigrid = std::make_unique<MomentumMultigrid<dim>>();
           multigrid->reinit(dofs,
                             dofs.boundary_conditions.do_nothing_sides(),
-                            parameters.momentum_coarse_size);
+                            parameters.momentum_coarse_size,
+                            parameters.smoother_degree(dim));
         }
       else
         compute_null_space();

@@ -45,6 +45,8 @@ namespace cellfront
 
       /// Rows of the momentum AMG's coarsest (directly solved) level.
       unsigned int momentum_coarse_size = 100;
+      /// 'momentum smoother degree' (0: by dimension, smoother_degree()).
+      unsigned int momentum_smoother_degree = 0;
       /// 'momentum AMG operator': build the AMG from the couplings of each
       /// velocity component with itself only.
       std::string momentum_amg_operator         = "component blocks";
@@ -63,11 +65,15 @@ namespace cellfront
       std::string momentum_preconditioner = "automatic";
 
       /// Whether the momentum solve of a `dim`-dimensional flow is
-      /// matrix-free: chosen so, or 'automatic' in 3D without semi-implicit
-      /// convection (where it is measured faster;
+      /// matrix-free: chosen so, or 'automatic' without semi-implicit
+      /// convection (where it is measured faster in 2D and 3D;
       /// doc/benchmarks/momentum_multigrid.md).
       bool
       matrix_free_momentum(const unsigned int dim) const;
+
+      /// The matrix-free multigrid's Chebyshev degree in `dim` dimensions.
+      unsigned int
+      smoother_degree(const unsigned int dim) const;
 
       double       linear_solver_tolerance      = 1e-10;
       unsigned int linear_solver_max_iterations = 1000;

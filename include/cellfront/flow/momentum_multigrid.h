@@ -51,11 +51,12 @@ namespace cellfront
       /// For the current dofs of `dofs` (its velocity constraints give
       /// which dofs are constrained; their values are ignored) and the
       /// do-nothing sides `do_nothing_sides`. `coarse_size`: rows of the
-      /// AMG's coarsest level.
+      /// AMG's coarsest level; `smoother_degree`: the Chebyshev degree.
       void
       reinit(const FlowDoFs<dim>                           &dofs,
              const std::vector<dealii::types::boundary_id> &do_nothing_sides,
-             const unsigned int                             coarse_size);
+             const unsigned int                             coarse_size,
+             const unsigned int smoother_degree = 4);
 
       /// The fine operator's coefficients at `time` for the mass
       /// coefficient alpha0 / dt. The preconditioner stays as last built: it
@@ -125,7 +126,8 @@ namespace cellfront
       dealii::TrilinosWrappers::SparseMatrix    coarse_matrix;
       dealii::TrilinosWrappers::PreconditionAMG coarse_amg;
       std::vector<double>                       null_space;
-      unsigned int                              coarse_size = 100;
+      unsigned int                              coarse_size     = 100;
+      unsigned int                              smoother_degree = 4;
 
       /// The cycle's work vectors.
       mutable VectorType residual, coarse_residual, coarse_correction;
