@@ -193,6 +193,19 @@ namespace cellfront
 
 
     template <int dim>
+    bool
+    BoundaryConditions<dim>::velocity_values_equal(const double t0,
+                                                   const double t1) const
+    {
+      for (unsigned int s = 0; s < n_sides; ++s)
+        if (types[s] == Type::velocity)
+          return false;
+      return ramp(t0) == 1. && ramp(t1) == 1.;
+    }
+
+
+
+    template <int dim>
     void
     BoundaryConditions<dim>::make_velocity_constraints(
       const DoFHandler<dim>     &dof_handler,

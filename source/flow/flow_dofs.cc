@@ -51,6 +51,7 @@ namespace cellfront
       DoFTools::extract_locally_relevant_dofs(velocity, velocity_relevant);
       DoFTools::extract_locally_relevant_dofs(pressure, pressure_relevant);
 
+      velocity_constraints_made = false;
       make_velocity_constraints(time);
 
       pressure_constraints.clear();
@@ -99,6 +100,14 @@ namespace cellfront
     void
     FlowDoFs<dim>::make_velocity_constraints(const double time)
     {
+      // On the same dofs with the same Dirichlet values (a steady inflow),
+      // the constraints of the last call hold.
+      if (velocity_constraints_made
+          && boundary_conditions
+               .velocity_values_equal(velocity_constraints_time, time))
+        return;
+      velocity_constraints_made = true;
+      velocity_constraints_time = time;
       velocity_constraints.clear();
       velocity_constraints.reinit(velocity_relevant);
       DoFTools::make_hanging_node_constraints(velocity, velocity_constraints);

@@ -120,6 +120,12 @@ namespace cellfront
       double
       ramp(const double time) const;
 
+      /// Whether the Dirichlet velocity values are the same at the times t0
+      /// and t1 (solver units): no side of type velocity (whose function
+      /// may depend on t) and the Poiseuille ramp at 1 at both.
+      bool
+      velocity_values_equal(const double t0, const double t1) const;
+
     private:
       std::array<std::string, n_sides> type_names;
       std::array<Type, n_sides>        types;

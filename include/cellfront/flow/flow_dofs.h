@@ -43,7 +43,8 @@ namespace cellfront
       distribute(const double time);
 
       /// The velocity constraints anew: hanging nodes, periodicity and the
-      /// Dirichlet values at `time`.
+      /// Dirichlet values at `time` (kept as they are if those values equal
+      /// the ones of the last call on these dofs).
       void
       make_velocity_constraints(const double time);
 
@@ -94,6 +95,13 @@ namespace cellfront
 
       /// Edge length of the smallest cells.
       double h_min = 1.;
+
+    private:
+      /// Whether velocity_constraints were made on the current dofs, and
+      /// for which time (make_velocity_constraints() keeps them while the
+      /// Dirichlet values stay the same).
+      bool   velocity_constraints_made = false;
+      double velocity_constraints_time = 0.;
     };
   } // namespace flow
 } // namespace cellfront
