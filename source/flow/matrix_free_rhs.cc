@@ -1,3 +1,4 @@
+#include <cellfront/flow/degree_dispatch.h>
 #include <cellfront/flow/flow_dofs.h>
 #include <cellfront/flow/matrix_free_rhs.h>
 
@@ -47,28 +48,6 @@ namespace cellfront
         else
           std::copy(src.begin(), src.end(), dst.begin());
       }
-
-      template <typename F>
-      void
-      with_degree(const unsigned int degree, const F &f)
-      {
-        switch (degree)
-          {
-            case 2:
-              f(std::integral_constant<int, 2>());
-              break;
-            case 3:
-              f(std::integral_constant<int, 3>());
-              break;
-            case 4:
-              f(std::integral_constant<int, 4>());
-              break;
-            default:
-              AssertThrow(false,
-                          ExcMessage("MatrixFreeRhs: velocity degree 2 to 4 "
-                                     "only."));
-          }
-      }
     } // namespace
 
 
@@ -82,17 +61,9 @@ namespace cellfront
                                        const bool     explicit_convection,
                                        Function<dim> *body_force)
     {
-      using VelocityEvaluation =
-        typename MomentumOperator<dim>::template CellEvaluation<degree>;
-      using PressureEvaluation       = FEEvaluation<dim,
-                                              degree - 1,
-                                              degree + 1,
-                                              1,
-                                              double,
-                                              core::VectorizedDouble>;
-      const auto        &matrix_free = op.get_matrix_free();
-      VelocityEvaluation phi(matrix_free, 0), phi_star(matrix_free, 0);
-      PressureEvaluation phi_p(matrix_free, 1);
+      const auto                &matrix_free = op.get_matrix_free();
+      VelocityEvaluation<degree> phi(matrix_free, 0), phi_star(matrix_free, 0);
+      PressureEvaluation<degree> phi_p(matrix_free, 1);
       if (body_force)
         body_force->set_time(time);
       Vector<double> force(dim);
@@ -211,13 +182,16 @@ namespace cellfront
       pressure_predictor.update_ghost_values();
 
       result = 0.;
-      with_degree(dofs.fe_velocity.degree, [&](auto degree) {
-        momentum_cells<decltype(degree)::value>(op,
-                                                dt,
-                                                time,
-                                                explicit_convection,
-                                                body_force);
-      });
+      dispatch_degree<2, 4>(
+        dofs.fe_velocity.degree,
+        [&](auto degree) {
+          momentum_cells<decltype(degree)::value>(op,
+                                                  dt,
+                                                  time,
+                                                  explicit_convection,
+                                                  body_force);
+        },
+        "MatrixFreeRhs");
       result.compress(VectorOperation::add);
 
       // The Dirichlet values' part: -A u_D with u_D the constraints'
@@ -254,17 +228,9 @@ namespace cellfront
                                          const double                 factor,
                                          const bool rotational)
     {
-      using VelocityEvaluation =
-        typename MomentumOperator<dim>::template CellEvaluation<degree>;
-      using PressureEvaluation       = FEEvaluation<dim,
-                                              degree - 1,
-                                              degree + 1,
-                                              1,
-                                              double,
-                                              core::VectorizedDouble>;
-      const auto        &matrix_free = op.get_matrix_free();
-      VelocityEvaluation phi(matrix_free, 0);
-      PressureEvaluation phi_increment(matrix_free, 1),
+      const auto                &matrix_free = op.get_matrix_free();
+      VelocityEvaluation<degree> phi(matrix_free, 0);
+      PressureEvaluation<degree> phi_increment(matrix_free, 1),
         phi_rotational(matrix_free, 2);
       for (unsigned int batch = 0; batch < matrix_free.n_cell_batches();
            ++batch)
@@ -317,9 +283,12 @@ namespace cellfront
       increment_result      = 0.;
       rotational_result     = 0.;
       const bool rotational = rotational_rhs != nullptr;
-      with_degree(dofs.fe_velocity.degree, [&](auto degree) {
-        divergence_cells<decltype(degree)::value>(op, factor, rotational);
-      });
+      dispatch_degree<2, 4>(
+        dofs.fe_velocity.degree,
+        [&](auto degree) {
+          divergence_cells<decltype(degree)::value>(op, factor, rotational);
+        },
+        "MatrixFreeRhs");
       increment_result.compress(VectorOperation::add);
       AssertDimension(increment_rhs.locally_owned_size(),
                       increment_result.locally_owned_size());

@@ -1,3 +1,4 @@
+#include <cellfront/flow/degree_dispatch.h>
 #include <cellfront/flow/material_model.h>
 #include <cellfront/flow/momentum_operator.h>
 
@@ -22,26 +23,12 @@ namespace cellfront
     void
     MomentumOperator<dim>::with_degree(const F &f) const
     {
-      switch (matrix_free.get_dof_handler().get_fe().degree)
-        {
-          case 1:
-            f(std::integral_constant<int, 1>());
-            break;
-          case 2:
-            f(std::integral_constant<int, 2>());
-            break;
-          case 3:
-            f(std::integral_constant<int, 3>());
-            break;
-          case 4:
-            f(std::integral_constant<int, 4>());
-            break;
-          default:
-            AssertThrow(false,
-                        ExcMessage("MomentumOperator: velocity degree "
-                                   "1 to 4 only."));
-        }
+      dispatch_degree<1, 4>(matrix_free.get_dof_handler().get_fe().degree,
+                            f,
+                            "MomentumOperator");
     }
+
+
 
     template <int dim>
     void
@@ -272,7 +259,7 @@ namespace cellfront
 
 
     template <int dim>
-    template <int degree>
+    template <int degree, bool subtract_plain>
     void
     MomentumOperator<dim>::apply_cells(
       const MatrixFreeType                        &data,
@@ -284,8 +271,14 @@ namespace cellfront
       for (unsigned int batch = batches.first; batch < batches.second; ++batch)
         {
           phi.reinit(batch);
-          phi.read_dof_values(src);
+          if constexpr (subtract_plain)
+            phi.read_dof_values_plain(src);
+          else
+            phi.read_dof_values(src);
           apply_local(phi);
+          if constexpr (subtract_plain)
+            for (unsigned int i = 0; i < phi.dofs_per_cell; ++i)
+              phi.begin_dof_values()[i] = -phi.begin_dof_values()[i];
           phi.distribute_local_to_global(dst);
         }
     }
@@ -301,7 +294,8 @@ namespace cellfront
                "MomentumOperator::vmult() before set_coefficients()."));
       with_degree([&](auto degree) {
         matrix_free.cell_loop(
-          &MomentumOperator::template apply_cells<decltype(degree)::value>,
+          &MomentumOperator::template apply_cells<decltype(degree)::value,
+                                                  false>,
           this,
           dst,
           src,
@@ -309,29 +303,6 @@ namespace cellfront
       });
       for (const unsigned int i : matrix_free.get_constrained_dofs())
         dst.local_element(i) = src.local_element(i);
-    }
-
-
-
-    template <int dim>
-    template <int degree>
-    void
-    MomentumOperator<dim>::subtract_plain_cells(
-      const MatrixFreeType                        &data,
-      VectorType                                  &dst,
-      const VectorType                            &src,
-      const std::pair<unsigned int, unsigned int> &batches) const
-    {
-      CellEvaluation<degree> phi(data);
-      for (unsigned int batch = batches.first; batch < batches.second; ++batch)
-        {
-          phi.reinit(batch);
-          phi.read_dof_values_plain(src);
-          apply_local(phi);
-          for (unsigned int i = 0; i < phi.dofs_per_cell; ++i)
-            phi.begin_dof_values()[i] = -phi.begin_dof_values()[i];
-          phi.distribute_local_to_global(dst);
-        }
     }
 
 
@@ -345,12 +316,13 @@ namespace cellfront
              ExcMessage("MomentumOperator::subtract_plain() before "
                         "set_coefficients()."));
       with_degree([&](auto degree) {
-        matrix_free.cell_loop(&MomentumOperator::template subtract_plain_cells<
-                                decltype(degree)::value>,
-                              this,
-                              dst,
-                              u,
-                              false);
+        matrix_free.cell_loop(
+          &MomentumOperator::template apply_cells<decltype(degree)::value,
+                                                  true>,
+          this,
+          dst,
+          u,
+          false);
       });
     }
 

@@ -48,7 +48,7 @@ namespace cellfront
       static bool
       supports_degree(const unsigned int degree)
       {
-        return degree >= 2 && degree <= 4;
+        return degree >= 2 && degree <= 4; // as dispatch_degree<2, 4>
       }
 
       /// The momentum right-hand side of the step from `history` to `time`
@@ -78,6 +78,19 @@ namespace cellfront
                  VectorType                  *rotational_rhs);
 
     private:
+      /// The velocity of degree `degree` and the pressure of one less, on
+      /// the velocity's Gauss points.
+      template <int degree>
+      using VelocityEvaluation =
+        typename MomentumOperator<dim>::template CellEvaluation<degree>;
+      template <int degree>
+      using PressureEvaluation = dealii::FEEvaluation<dim,
+                                                      degree - 1,
+                                                      degree + 1,
+                                                      1,
+                                                      double,
+                                                      core::VectorizedDouble>;
+
       template <int degree>
       void
       momentum_cells(const MomentumOperator<dim> &op,

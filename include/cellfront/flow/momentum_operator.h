@@ -189,21 +189,14 @@ namespace cellfront
       void
       apply_local(CellEvaluation<degree> &phi) const;
 
-      template <int degree>
+      /// dst += A src on the batches; with `subtract_plain`, dst -= A src
+      /// with src read without constraints.
+      template <int degree, bool subtract_plain>
       void
       apply_cells(const MatrixFreeType                        &data,
                   VectorType                                  &dst,
                   const VectorType                            &src,
                   const std::pair<unsigned int, unsigned int> &batches) const;
-
-      /// apply_cells() reading src without constraints, into -dst.
-      template <int degree>
-      void
-      subtract_plain_cells(
-        const MatrixFreeType                        &data,
-        VectorType                                  &dst,
-        const VectorType                            &src,
-        const std::pair<unsigned int, unsigned int> &batches) const;
 
       /// cell_matrix(cell, matrix, dof_indices) for every locally owned
       /// cell of the batches that `selected` takes (all without it), with
