@@ -170,16 +170,13 @@ namespace cellfront
       // The matrix-free path sets its operator's coefficients first and
       // evaluates both right-hand sides with them (MatrixFreeRhs): the
       // material is evaluated once per step.
-      const bool matrix_free_rhs_used
-        = matrix_free
-          && MatrixFreeRhs<dim>::supports_degree(dofs.fe_velocity.degree);
       if (new_operator && matrix_free)
         momentum_solver.set_operator(material,
                                      new_time,
                                      mass_coefficient,
                                      !momentum_matrix.valid);
       bool symmetric;
-      if (matrix_free_rhs_used)
+      if (matrix_free)
         {
           {
             TimerOutput::Scope scope(timer, "assemble momentum");
@@ -204,7 +201,7 @@ namespace cellfront
         }
       else
         {
-          momentum_assembler.assemble(new_operator && !matrix_free,
+          momentum_assembler.assemble(new_operator,
                                       c,
                                       dt,
                                       new_time,
@@ -252,7 +249,7 @@ namespace cellfront
       u_new_ghosted = u_new;
 
       VectorType phi, p_new;
-      if (matrix_free_rhs_used)
+      if (matrix_free)
         {
           const MomentumOperator<dim> &op
             = momentum_solver.matrix_free_operator();

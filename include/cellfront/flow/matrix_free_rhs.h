@@ -31,7 +31,8 @@ namespace cellfront
      * - divergence(): PressureProjection's factor (div u, q) and, for the
      *   rotational form, (mu div u, q).
      *
-     * The same Gauss points (k + 1 per direction) as the assembled terms:
+     * For velocity degrees 2 to 4 (the flow solver's range), on the same
+     * Gauss points (k + 1 per direction) as the assembled terms:
      * the two agree to round-off (tests/matrix_free_rhs.cc) for fields that
      * satisfy their constraints, as the solver's do. (MatrixFree reads a
      * periodic dof's value from the dof it is identified with.)
@@ -42,14 +43,6 @@ namespace cellfront
     public:
       using VectorType   = TimeHistory::VectorType;
       using MFVectorType = typename MomentumOperator<dim>::VectorType;
-
-      /// Whether the kernels are compiled for velocity degree `degree`
-      /// (and pressure degree `degree` - 1).
-      static bool
-      supports_degree(const unsigned int degree)
-      {
-        return degree >= 2 && degree <= 4; // as dispatch_degree<2, 4>
-      }
 
       /// The momentum right-hand side of the step from `history` to `time`
       /// with coefficients c, into `rhs` (locally owned; the fronts' forces
