@@ -19,7 +19,8 @@ run_case() { # name regex
   mkdir -p "$case_dir"
   local start end status out
   start=$(date +%s.%N)
-  out=$(cd "$case_dir" && timeout 30 "$exe" "$dir/$name.prm" 2>&1)
+  out=$(cd "$case_dir" && cf_mpi_session "$case_dir/mpi" \
+    && timeout 30 "$exe" "$dir/$name.prm" 2>&1)
   status=$?
   end=$(date +%s.%N)
   local seconds
@@ -51,7 +52,7 @@ run_case() { # name regex
     fi
   } > "$work/$name.result"
 }
-export -f run_case
+export -f run_case cf_mpi_session
 export exe dir work limit
 
 n=0
@@ -69,7 +70,9 @@ printf '%s\0' "${cases[@]}" | xargs -0 -n 2 -P 2 bash -c 'run_case "$0" "$1"'
 results=$(for ((i = 0; i < ${#cases[@]}; i += 2)); do
   cat "$work/${cases[i]}.result" 2>/dev/null || echo "case ${cases[i]}: FAILED: not run"
 done)
-echo "$results"
+# The failures first, whole (a long log is cut in its middle), then the rest.
+awk '/^case / { failed = / FAILED: / } failed' <<< "$results"
+awk '/^case / { failed = / FAILED: / } !failed' <<< "$results"
 failed=$(grep -c "^case .*: FAILED" <<< "$results")
 passed=$(grep -c "^case .*: OK" <<< "$results")
 # Every .prm in the folder is a case of the table.

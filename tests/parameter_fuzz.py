@@ -143,21 +143,20 @@ def run(job):
     with tempfile.TemporaryDirectory() as work:
         with open(os.path.join(work, 'mutant.prm'), 'w') as f:
             f.write(text)
-        # Open MPI's start-up itself fails now and then on a loaded
-        # machine, before cellfront runs: try that mutant again.
-        for attempt in range(3):
-            try:
-                p = subprocess.run(
-                    [exe, 'mutant.prm'], cwd=work, stdout=subprocess.PIPE,
-                    stderr=subprocess.STDOUT, timeout=wall_limit,
-                    preexec_fn=lambda: resource.setrlimit(
-                        resource.RLIMIT_CPU, (cpu_limit, cpu_limit)),
-                    env=dict(os.environ, OMPI_MCA_ess_singleton_isolated='1'))
-            except subprocess.TimeoutExpired:
-                return label, 'crashed', 'no end within %d s' % wall_limit
-            out = p.stdout.decode(errors='replace')
-            if 'ompi_rte_init failed' not in out:
-                break
+        # A singleton without its daemon starts faster; such singletons all
+        # take job family 0, so each mutant keeps Open MPI's session files
+        # in its own folder (two at once would remove each other's).
+        try:
+            p = subprocess.run(
+                [exe, 'mutant.prm'], cwd=work, stdout=subprocess.PIPE,
+                stderr=subprocess.STDOUT, timeout=wall_limit,
+                preexec_fn=lambda: resource.setrlimit(
+                    resource.RLIMIT_CPU, (cpu_limit, cpu_limit)),
+                env=dict(os.environ, OMPI_MCA_ess_singleton_isolated='1',
+                         OMPI_MCA_orte_tmpdir_base=work))
+        except subprocess.TimeoutExpired:
+            return label, 'crashed', 'no end within %d s' % wall_limit
+        out = p.stdout.decode(errors='replace')
     error = next((l for l in out.splitlines()
                   if l.startswith('cellfront: error: ')), None)
     if p.returncode < 0 or p.returncode >= 128:
