@@ -173,6 +173,39 @@ namespace
           + cellfront_tests::sci(decade(diagonal_difference), 0)
           + " (limit 1e-12)",
         diagonal_difference < 1e-12);
+
+    // The multigrid's smoothing operator: on op's MatrixFree (shared), with
+    // op's coefficients copied, before and after op's change (the copy then
+    // recomputes the changed cells' diagonal parts). Both must be op's,
+    // to the last bit.
+    flow::MomentumOperator<dim> shared;
+    shared.reinit(op);
+    double largest = 0.;
+    for (const double factor : {1., 2.})
+      {
+        op.set_coefficients(setup.material, 0., factor * c.alpha0 / dt);
+        shared.copy_coefficients(op);
+        typename flow::MomentumOperator<dim>::VectorType own, copied;
+        op.initialize_dof_vector(own);
+        op.initialize_dof_vector(copied);
+        op.vmult(own, x_free);
+        shared.vmult(copied, x_free);
+        own -= copied;
+        largest = std::max(largest, own.linfty_norm());
+        op.compute_diagonal(dofs.velocity_constraints, own);
+        shared.compute_diagonal(dofs.velocity_constraints, copied);
+        own -= copied;
+        largest = std::max(largest, own.linfty_norm());
+      }
+    const bool same_object = &shared.get_matrix_free() == &op.get_matrix_free();
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      cellfront_tests::check(
+        name + ": an operator on the same MatrixFree (shared: "
+          + (same_object ? "yes" : "no")
+          + ") with the coefficients copied, largest difference of A x and "
+            "of the diagonal = "
+          + cellfront_tests::sci(largest, 0) + " (exactly 0)",
+        same_object && largest == 0.);
   }
 } // namespace
 

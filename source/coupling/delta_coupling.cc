@@ -247,14 +247,14 @@ namespace cellfront
             // the tensor-product kernel needs the 1D kernel at its n
             // coordinates per direction only: dim n instead of dim n^dim
             // evaluations per marker (the same values to round-off).
-            bool on_grid = true;
+            bool         on_grid   = true;
+            const double tolerance = 1e-12 * cell->diameter();
             for (unsigned int q = 0; q < quadrature.size() && on_grid; ++q)
-              for (unsigned int c = 0; c < dim; ++c)
-                on_grid = on_grid
-                          && std::abs(fe_values.quadrature_point(q)[c]
-                                      - fe_values.quadrature_point(
-                                        grid_corner[c][q])[c])
-                               <= 1e-12 * cell->diameter();
+              for (unsigned int c = 0; c < dim && on_grid; ++c)
+                on_grid
+                  = std::abs(fe_values.quadrature_point(q)[c]
+                             - fe_values.quadrature_point(grid_corner[c][q])[c])
+                    <= tolerance;
             for (const unsigned int m : candidates)
               {
                 if (on_grid)

@@ -65,10 +65,9 @@ namespace cellfront
                   do_nothing_sides,
                   {{&dofs.pressure, &dofs.increment_constraints},
                    {&dofs.pressure, &dofs.pressure_constraints}});
-      smoothing_operator.reinit(mapping,
-                                dofs.velocity,
-                                fine_constraints,
-                                do_nothing_sides);
+      // The smoother's operator differs from the fine one only in its
+      // coefficients (those of the last rebuild).
+      smoothing_operator.reinit(fine);
 
       if (!coarse_fe)
         coarse_fe = std::make_unique<FESystem<dim>>(FE_Q<dim>(1), dim);
@@ -141,7 +140,8 @@ namespace cellfront
       // The cycle's operator, its diagonal (computed anew on the cells whose
       // coefficients changed since the last rebuild) and, at the next
       // smoothing, its eigenvalue bounds: all of one operator, however old.
-      smoothing_operator.set_coefficients(*material, time, mass_coefficient);
+      // The fine operator's, set for this material, time and coefficient.
+      smoothing_operator.copy_coefficients(fine);
       auto inverse_diagonal = std::make_shared<DiagonalMatrix<VectorType>>();
       smoothing_operator.compute_diagonal(fine_constraints,
                                           inverse_diagonal->get_vector());

@@ -23,7 +23,7 @@ namespace cellfront
     void
     MomentumOperator<dim>::with_degree(const F &f) const
     {
-      dispatch_degree<1, 4>(matrix_free.get_dof_handler().get_fe().degree,
+      dispatch_degree<1, 4>(matrix_free->get_dof_handler().get_fe().degree,
                             f,
                             "MomentumOperator");
     }
@@ -63,17 +63,76 @@ namespace cellfront
           dof_handlers.push_back(space.dof_handler);
           all_constraints.push_back(space.constraints);
         }
-      matrix_free.reinit(mapping,
-                         dof_handlers,
-                         all_constraints,
-                         QGauss<1>(dof_handler.get_fe().degree + 1),
-                         data);
+      // A new object: an operator sharing the old one keeps it.
+      matrix_free = std::make_shared<MatrixFreeType>();
+      matrix_free->reinit(mapping,
+                          dof_handlers,
+                          all_constraints,
+                          QGauss<1>(dof_handler.get_fe().degree + 1),
+                          data);
+      clear_coefficients();
+    }
+
+
+
+    template <int dim>
+    void
+    MomentumOperator<dim>::reinit(const MomentumOperator &other)
+    {
+      matrix_free      = other.matrix_free;
+      do_nothing_sides = other.do_nothing_sides;
+      clear_coefficients();
+    }
+
+
+
+    template <int dim>
+    void
+    MomentumOperator<dim>::clear_coefficients()
+    {
       reaction.reinit(0, 0);
       viscosity.reinit(0, 0);
       rho_table.reinit(0, 0);
+      face_row.reinit(0, 0);
       face_viscosity.clear();
       batch_changed.clear();
       diagonal_parts.clear();
+    }
+
+
+
+    template <int dim>
+    void
+    MomentumOperator<dim>::copy_coefficients(const MomentumOperator &other)
+    {
+      AssertThrow(other.matrix_free == matrix_free,
+                  ExcMessage("MomentumOperator::copy_coefficients() from an "
+                             "operator on another MatrixFree."));
+      const unsigned int n_batches = matrix_free->n_cell_batches();
+      // As set_coefficients(): a batch keeps its diagonal part where its
+      // values did not change and it has no do-nothing face.
+      const bool compare = reaction.size(0) == n_batches
+                           && reaction.size(1) == other.reaction.size(1);
+      batch_changed.assign(n_batches, !compare);
+      if (compare)
+        for (unsigned int batch = 0; batch < n_batches; ++batch)
+          for (unsigned int q = 0; q < reaction.size(1); ++q)
+            for (unsigned int lane = 0; lane < core::VectorizedDouble::size();
+                 ++lane)
+              if (reaction(batch, q)[lane] != other.reaction(batch, q)[lane]
+                  || viscosity(batch, q)[lane]
+                       != other.viscosity(batch, q)[lane])
+                batch_changed[batch] = true;
+      reaction       = other.reaction;
+      viscosity      = other.viscosity;
+      rho_table      = other.rho_table;
+      min_density    = other.min_density;
+      face_row       = other.face_row;
+      face_viscosity = other.face_viscosity;
+      for (unsigned int batch = 0; batch < n_batches; ++batch)
+        for (const unsigned int f : GeometryInfo<dim>::face_indices())
+          if (face_row(batch, f) >= 0)
+            batch_changed[batch] = true;
     }
 
 
@@ -87,8 +146,8 @@ namespace cellfront
       constexpr unsigned int n_lanes_max = core::VectorizedDouble::size();
       // Any degree's evaluators give the points.
       FEEvaluation<dim, -1, 0, dim, double, core::VectorizedDouble> phi(
-        matrix_free);
-      const unsigned int n_batches = matrix_free.n_cell_batches();
+        *matrix_free);
+      const unsigned int n_batches = matrix_free->n_cell_batches();
       const unsigned int n_q       = phi.n_q_points;
       // The values are compared with the ones they replace, in place: a
       // batch whose coefficients did not change keeps its diagonal part.
@@ -109,13 +168,13 @@ namespace cellfront
         {
           phi.reinit(batch);
           const unsigned int n_lanes
-            = matrix_free.n_active_entries_per_cell_batch(batch);
+            = matrix_free->n_active_entries_per_cell_batch(batch);
           for (unsigned int lane = 0; lane < n_lanes; ++lane)
             {
               for (unsigned int q = 0; q < n_q; ++q)
                 for (unsigned int d = 0; d < dim; ++d)
                   points[q][d] = phi.quadrature_point(q)[d][lane];
-              material.value_list(matrix_free.get_cell_iterator(batch, lane),
+              material.value_list(matrix_free->get_cell_iterator(batch, lane),
                                   points,
                                   time,
                                   rho,
@@ -142,9 +201,9 @@ namespace cellfront
                 rho_table(batch, q)[lane] = rho_table(batch, q)[0];
               }
         }
-      min_density
-        = Utilities::MPI::min(local_min_density,
-                              matrix_free.get_dof_handler().get_communicator());
+      min_density = Utilities::MPI::min(
+        local_min_density,
+        matrix_free->get_dof_handler().get_communicator());
 
       face_viscosity.clear();
       face_row.reinit(n_batches, GeometryInfo<dim>::faces_per_cell);
@@ -152,17 +211,17 @@ namespace cellfront
       if (do_nothing_sides.empty())
         return;
       FEFaceEvaluation<dim, -1, 0, dim, double, core::VectorizedDouble>
-                              face_phi(matrix_free, true);
+                              face_phi(*matrix_free, true);
       const unsigned int      n_q_face = face_phi.n_q_points;
       std::vector<Point<dim>> face_points(n_q_face);
       for (unsigned int batch = 0; batch < n_batches; ++batch)
         for (const unsigned int f : GeometryInfo<dim>::face_indices())
           {
             const auto ids
-              = matrix_free.get_faces_by_cells_boundary_id(batch, f);
+              = matrix_free->get_faces_by_cells_boundary_id(batch, f);
             AlignedVector<core::VectorizedDouble> row;
             for (unsigned int lane = 0;
-                 lane < matrix_free.n_active_entries_per_cell_batch(batch);
+                 lane < matrix_free->n_active_entries_per_cell_batch(batch);
                  ++lane)
               if (std::find(do_nothing_sides.begin(),
                             do_nothing_sides.end(),
@@ -177,8 +236,8 @@ namespace cellfront
                   for (unsigned int q = 0; q < n_q_face; ++q)
                     for (unsigned int d = 0; d < dim; ++d)
                       face_points[q][d] = face_phi.quadrature_point(q)[d][lane];
-                  material.value_list(matrix_free.get_cell_iterator(batch,
-                                                                    lane),
+                  material.value_list(matrix_free->get_cell_iterator(batch,
+                                                                     lane),
                                       face_points,
                                       time,
                                       rho,
@@ -201,7 +260,7 @@ namespace cellfront
     void
     MomentumOperator<dim>::initialize_dof_vector(VectorType &v) const
     {
-      matrix_free.initialize_dof_vector(v);
+      matrix_free->initialize_dof_vector(v);
     }
 
 
@@ -289,11 +348,11 @@ namespace cellfront
     void
     MomentumOperator<dim>::vmult(VectorType &dst, const VectorType &src) const
     {
-      Assert(reaction.size(0) == matrix_free.n_cell_batches(),
+      Assert(reaction.size(0) == matrix_free->n_cell_batches(),
              ExcMessage(
                "MomentumOperator::vmult() before set_coefficients()."));
       with_degree([&](auto degree) {
-        matrix_free.cell_loop(
+        matrix_free->cell_loop(
           &MomentumOperator::template apply_cells<decltype(degree)::value,
                                                   false>,
           this,
@@ -301,7 +360,7 @@ namespace cellfront
           src,
           true);
       });
-      for (const unsigned int i : matrix_free.get_constrained_dofs())
+      for (const unsigned int i : matrix_free->get_constrained_dofs())
         dst.local_element(i) = src.local_element(i);
     }
 
@@ -312,11 +371,11 @@ namespace cellfront
     MomentumOperator<dim>::subtract_plain(const VectorType &u,
                                           VectorType       &dst) const
     {
-      Assert(reaction.size(0) == matrix_free.n_cell_batches(),
+      Assert(reaction.size(0) == matrix_free->n_cell_batches(),
              ExcMessage("MomentumOperator::subtract_plain() before "
                         "set_coefficients()."));
       with_degree([&](auto degree) {
-        matrix_free.cell_loop(
+        matrix_free->cell_loop(
           &MomentumOperator::template apply_cells<decltype(degree)::value,
                                                   true>,
           this,
@@ -341,18 +400,18 @@ namespace cellfront
       // MatrixFreeTools::compute_diagonal() corrupts the heap for this
       // vector-valued element, so the constraints are applied here.
       const unsigned int n
-        = matrix_free.get_dof_handler().get_fe().n_dofs_per_cell();
+        = matrix_free->get_dof_handler().get_fe().n_dofs_per_cell();
       // FEEvaluation's dof j is the element's dof numbering[j].
       const std::vector<unsigned int> &numbering
-        = matrix_free.get_shape_info().lexicographic_numbering;
+        = matrix_free->get_shape_info().lexicographic_numbering;
       AssertDimension(numbering.size(), n);
       constexpr unsigned int n_lanes_max = core::VectorizedDouble::size();
       std::vector<FullMatrix<double>>      matrices(n_lanes_max,
                                                FullMatrix<double>(n, n));
       std::vector<types::global_dof_index> indices(n);
       with_degree([&](auto degree) {
-        CellEvaluation<decltype(degree)::value> phi(matrix_free);
-        for (unsigned int batch = 0; batch < matrix_free.n_cell_batches();
+        CellEvaluation<decltype(degree)::value> phi(*matrix_free);
+        for (unsigned int batch = 0; batch < matrix_free->n_cell_batches();
              ++batch)
           {
             if (selected && !selected(batch))
@@ -369,10 +428,10 @@ namespace cellfront
                       = phi.begin_dof_values()[i][lane];
               }
             for (unsigned int lane = 0;
-                 lane < matrix_free.n_active_entries_per_cell_batch(batch);
+                 lane < matrix_free->n_active_entries_per_cell_batch(batch);
                  ++lane)
               {
-                matrix_free.get_cell_iterator(batch, lane)
+                matrix_free->get_cell_iterator(batch, lane)
                   ->get_dof_indices(indices);
                 cell_matrix(batch * n_lanes_max + lane,
                             matrices[lane],
@@ -396,9 +455,9 @@ namespace cellfront
                              dependencies;
       constexpr unsigned int n_lanes_max = core::VectorizedDouble::size();
       const bool             reuse
-        = diagonal_parts.size() == matrix_free.n_cell_batches() * n_lanes_max;
+        = diagonal_parts.size() == matrix_free->n_cell_batches() * n_lanes_max;
       if (!reuse)
-        diagonal_parts.assign(matrix_free.n_cell_batches() * n_lanes_max, {});
+        diagonal_parts.assign(matrix_free->n_cell_batches() * n_lanes_max, {});
       const auto changed = [&](const unsigned int batch) {
         return !reuse || batch_changed[batch];
       };
@@ -438,12 +497,12 @@ namespace cellfront
             }
         },
         changed);
-      matrix_free.initialize_dof_vector(diagonal);
+      matrix_free->initialize_dof_vector(diagonal);
       for (const auto &part : diagonal_parts)
         for (const auto &[j, value] : part)
           diagonal(j) += value;
       diagonal.compress(VectorOperation::add);
-      for (const unsigned int i : matrix_free.get_constrained_dofs())
+      for (const unsigned int i : matrix_free->get_constrained_dofs())
         diagonal.local_element(i) = 1.;
     }
 

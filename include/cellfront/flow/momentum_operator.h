@@ -18,6 +18,7 @@
 #include <deal.II/matrix_free/matrix_free.h>
 
 #include <functional>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -71,6 +72,17 @@ namespace cellfront
              const std::vector<dealii::types::boundary_id> &do_nothing_sides
              = {},
              const std::vector<ExtraSpace> &extra_spaces = {});
+
+      /// On the MatrixFree of `other` (shared, not copied: the same mesh,
+      /// dofs, constraints and do-nothing sides), without coefficients.
+      void
+      reinit(const MomentumOperator &other);
+
+      /// The coefficients of `other`, an operator on the same MatrixFree:
+      /// what set_coefficients() with other's arguments would give, without
+      /// evaluating the material again.
+      void
+      copy_coefficients(const MomentumOperator &other);
 
       /// rho alpha0/dt and mu from the material at `time`, at every
       /// quadrature point (and mu at the do-nothing faces' points), for the
@@ -136,7 +148,7 @@ namespace cellfront
       dealii::types::global_dof_index
       m() const
       {
-        return matrix_free.get_dof_handler().n_dofs();
+        return matrix_free->get_dof_handler().n_dofs();
       }
       double
       el(const unsigned int, const unsigned int) const
@@ -157,7 +169,7 @@ namespace cellfront
       const MatrixFreeType &
       get_matrix_free() const
       {
-        return matrix_free;
+        return *matrix_free;
       }
 
       /// The degrees the kernels are compiled for (deal.II's diagonal and
@@ -215,7 +227,12 @@ namespace cellfront
       void
       with_degree(const F &f) const;
 
-      MatrixFreeType                          matrix_free;
+      /// Every coefficient table empty (before set_coefficients()).
+      void
+      clear_coefficients();
+
+      /// Shared by operators of the same space with other coefficients.
+      std::shared_ptr<MatrixFreeType>         matrix_free;
       std::vector<dealii::types::boundary_id> do_nothing_sides;
       /// Per cell batch and quadrature point: rho alpha0/dt, mu and rho.
       dealii::Table<2, core::VectorizedDouble> reaction, viscosity, rho_table;
