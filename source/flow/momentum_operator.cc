@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 #include <memory>
 #include <tuple>
 #include <type_traits>
@@ -47,13 +48,12 @@ namespace cellfront
                                   | update_quadrature_points;
       if (!do_nothing_sides.empty())
         {
-          // The face term is integrated from the cell's side, inside the
-          // cell kernel: the boundary faces' geometry is kept per cell.
-          const UpdateFlags face_flags
+          // The face term on the boundary faces alone (a loop over them
+          // beside the cells'): geometry kept per cell for every face
+          // would be the largest part of the MatrixFree.
+          data.mapping_update_flags_boundary_faces
             = update_values | update_gradients | update_JxW_values
               | update_normal_vectors | update_quadrature_points;
-          data.mapping_update_flags_boundary_faces = face_flags;
-          data.mapping_update_flags_faces_by_cells = face_flags;
         }
       std::vector<const DoFHandler<dim> *>           dof_handlers{&dof_handler};
       std::vector<const AffineConstraints<double> *> all_constraints{
@@ -93,7 +93,8 @@ namespace cellfront
       reaction.reinit(0, 0);
       viscosity.reinit(0, 0);
       rho_table.reinit(0, 0);
-      face_row.reinit(0, 0);
+      boundary_face_row.clear();
+      do_nothing_cell_batches.clear();
       face_viscosity.clear();
       batch_changed.clear();
       diagonal_parts.clear();
@@ -123,16 +124,15 @@ namespace cellfront
                   || viscosity(batch, q)[lane]
                        != other.viscosity(batch, q)[lane])
                 batch_changed[batch] = true;
-      reaction       = other.reaction;
-      viscosity      = other.viscosity;
-      rho_table      = other.rho_table;
-      min_density    = other.min_density;
-      face_row       = other.face_row;
-      face_viscosity = other.face_viscosity;
-      for (unsigned int batch = 0; batch < n_batches; ++batch)
-        for (const unsigned int f : GeometryInfo<dim>::face_indices())
-          if (face_row(batch, f) >= 0)
-            batch_changed[batch] = true;
+      reaction                = other.reaction;
+      viscosity               = other.viscosity;
+      rho_table               = other.rho_table;
+      min_density             = other.min_density;
+      boundary_face_row       = other.boundary_face_row;
+      do_nothing_cell_batches = other.do_nothing_cell_batches;
+      face_viscosity          = other.face_viscosity;
+      for (const unsigned int batch : do_nothing_cell_batches)
+        batch_changed[batch] = true;
     }
 
 
@@ -206,52 +206,57 @@ namespace cellfront
         matrix_free->get_dof_handler().get_communicator());
 
       face_viscosity.clear();
-      face_row.reinit(n_batches, GeometryInfo<dim>::faces_per_cell);
-      face_row.fill(-1);
+      do_nothing_cell_batches.clear();
+      boundary_face_row.assign(matrix_free->n_boundary_face_batches(), -1);
       if (do_nothing_sides.empty())
         return;
+      // mu at the points of the do-nothing faces, per boundary face batch
+      // (all of a batch's faces have one boundary id).
       FEFaceEvaluation<dim, -1, 0, dim, double, core::VectorizedDouble>
                               face_phi(*matrix_free, true);
       const unsigned int      n_q_face = face_phi.n_q_points;
       std::vector<Point<dim>> face_points(n_q_face);
-      for (unsigned int batch = 0; batch < n_batches; ++batch)
-        for (const unsigned int f : GeometryInfo<dim>::face_indices())
-          {
-            const auto ids
-              = matrix_free->get_faces_by_cells_boundary_id(batch, f);
-            AlignedVector<core::VectorizedDouble> row;
-            for (unsigned int lane = 0;
-                 lane < matrix_free->n_active_entries_per_cell_batch(batch);
-                 ++lane)
-              if (std::find(do_nothing_sides.begin(),
-                            do_nothing_sides.end(),
-                            ids[lane])
-                  != do_nothing_sides.end())
-                {
-                  if (row.empty())
-                    {
-                      face_phi.reinit(batch, f);
-                      row.resize(n_q_face, core::VectorizedDouble(0.));
-                    }
-                  for (unsigned int q = 0; q < n_q_face; ++q)
-                    for (unsigned int d = 0; d < dim; ++d)
-                      face_points[q][d] = face_phi.quadrature_point(q)[d][lane];
-                  material.value_list(matrix_free->get_cell_iterator(batch,
-                                                                     lane),
-                                      face_points,
-                                      time,
-                                      rho,
-                                      mu);
-                  for (unsigned int q = 0; q < n_q_face; ++q)
-                    row[q][lane] = mu[q];
-                }
-            if (!row.empty())
-              {
-                batch_changed[batch] = true;
-                face_row(batch, f)   = face_viscosity.size();
-                face_viscosity.push_back(std::move(row));
-              }
-          }
+      const unsigned int      first = matrix_free->n_inner_face_batches();
+      for (unsigned int b = 0; b < boundary_face_row.size(); ++b)
+        {
+          const unsigned int face = first + b;
+          if (std::find(do_nothing_sides.begin(),
+                        do_nothing_sides.end(),
+                        matrix_free->get_boundary_id(face))
+              == do_nothing_sides.end())
+            continue;
+          face_phi.reinit(face);
+          AlignedVector<core::VectorizedDouble> row(n_q_face,
+                                                    core::VectorizedDouble(0.));
+          for (unsigned int lane = 0;
+               lane < matrix_free->n_active_entries_per_face_batch(face);
+               ++lane)
+            {
+              for (unsigned int q = 0; q < n_q_face; ++q)
+                for (unsigned int d = 0; d < dim; ++d)
+                  face_points[q][d] = face_phi.quadrature_point(q)[d][lane];
+              material.value_list(
+                matrix_free->get_face_iterator(face, lane, true).first,
+                face_points,
+                time,
+                rho,
+                mu);
+              for (unsigned int q = 0; q < n_q_face; ++q)
+                row[q][lane] = mu[q];
+              // The cell's diagonal part holds the face's.
+              const unsigned int batch
+                = matrix_free->get_face_info(face).cells_interior[lane]
+                  / n_lanes_max;
+              batch_changed[batch] = true;
+              do_nothing_cell_batches.push_back(batch);
+            }
+          boundary_face_row[b] = face_viscosity.size();
+          face_viscosity.push_back(std::move(row));
+        }
+      std::sort(do_nothing_cell_batches.begin(), do_nothing_cell_batches.end());
+      do_nothing_cell_batches.erase(std::unique(do_nothing_cell_batches.begin(),
+                                                do_nothing_cell_batches.end()),
+                                    do_nothing_cell_batches.end());
     }
 
 
@@ -271,36 +276,6 @@ namespace cellfront
     MomentumOperator<dim>::apply_local(CellEvaluation<degree> &phi) const
     {
       const unsigned int batch = phi.get_current_cell_index();
-      // The faces first, while phi still holds the cell's values.
-      AlignedVector<core::VectorizedDouble>   face_values;
-      std::unique_ptr<FaceEvaluation<degree>> face_phi;
-      if (!face_viscosity.empty())
-        for (const unsigned int f : GeometryInfo<dim>::face_indices())
-          if (face_row(batch, f) >= 0)
-            {
-              const auto &mu = face_viscosity[face_row(batch, f)];
-              if (!face_phi)
-                face_phi = std::make_unique<FaceEvaluation<degree>>(
-                  phi.get_matrix_free(),
-                  true);
-              face_phi->reinit(batch, f);
-              std::copy(phi.begin_dof_values(),
-                        phi.begin_dof_values() + phi.dofs_per_cell,
-                        face_phi->begin_dof_values());
-              face_phi->evaluate(EvaluationFlags::gradients);
-              for (unsigned int q = 0; q < face_phi->n_q_points; ++q)
-                face_phi->submit_value(-mu[q]
-                                         * (transpose(face_phi->get_gradient(q))
-                                            * face_phi->get_normal_vector(q)),
-                                       q);
-              face_phi->integrate(EvaluationFlags::values);
-              if (face_values.empty())
-                face_values.resize(phi.dofs_per_cell,
-                                   core::VectorizedDouble(0.));
-              for (unsigned int i = 0; i < phi.dofs_per_cell; ++i)
-                face_values[i] += face_phi->begin_dof_values()[i];
-            }
-
       phi.evaluate(EvaluationFlags::values | EvaluationFlags::gradients);
       for (unsigned int q = 0; q < phi.n_q_points; ++q)
         {
@@ -311,8 +286,80 @@ namespace cellfront
                               q);
         }
       phi.integrate(EvaluationFlags::values | EvaluationFlags::gradients);
-      for (unsigned int i = 0; i < face_values.size(); ++i)
-        phi.begin_dof_values()[i] += face_values[i];
+    }
+
+
+
+    template <int dim>
+    template <int degree>
+    void
+    MomentumOperator<dim>::apply_face_local(FaceEvaluation<degree> &phi,
+                                            const int               row) const
+    {
+      const auto &mu = face_viscosity[row];
+      phi.evaluate(EvaluationFlags::gradients);
+      for (unsigned int q = 0; q < phi.n_q_points; ++q)
+        phi.submit_value(
+          -mu[q] * (transpose(phi.get_gradient(q)) * phi.get_normal_vector(q)),
+          q);
+      phi.integrate(EvaluationFlags::values);
+    }
+
+
+
+    template <int dim>
+    template <int degree, bool subtract_plain>
+    void
+    MomentumOperator<dim>::apply_boundary_faces(
+      const MatrixFreeType                        &data,
+      VectorType                                  &dst,
+      const VectorType                            &src,
+      const std::pair<unsigned int, unsigned int> &faces) const
+    {
+      FaceEvaluation<degree> phi(data, true);
+      const unsigned int     first = data.n_inner_face_batches();
+      for (unsigned int face = faces.first; face < faces.second; ++face)
+        {
+          const int row = boundary_face_row[face - first];
+          if (row < 0)
+            continue;
+          phi.reinit(face);
+          if constexpr (subtract_plain)
+            phi.read_dof_values_plain(src);
+          else
+            phi.read_dof_values(src);
+          apply_face_local(phi, row);
+          if constexpr (subtract_plain)
+            for (unsigned int i = 0; i < phi.dofs_per_cell; ++i)
+              phi.begin_dof_values()[i] = -phi.begin_dof_values()[i];
+          phi.distribute_local_to_global(dst);
+        }
+    }
+
+
+
+    template <int dim>
+    template <int degree, bool subtract_plain>
+    void
+    MomentumOperator<dim>::apply(VectorType &dst, const VectorType &src) const
+    {
+      if (do_nothing_sides.empty())
+        matrix_free->cell_loop(
+          &MomentumOperator::template apply_cells<degree, subtract_plain>,
+          this,
+          dst,
+          src,
+          !subtract_plain);
+      else
+        matrix_free->loop(
+          &MomentumOperator::template apply_cells<degree, subtract_plain>,
+          &MomentumOperator::skip_inner_faces,
+          &MomentumOperator::template apply_boundary_faces<degree,
+                                                           subtract_plain>,
+          this,
+          dst,
+          src,
+          !subtract_plain);
     }
 
 
@@ -352,13 +399,7 @@ namespace cellfront
              ExcMessage(
                "MomentumOperator::vmult() before set_coefficients()."));
       with_degree([&](auto degree) {
-        matrix_free->cell_loop(
-          &MomentumOperator::template apply_cells<decltype(degree)::value,
-                                                  false>,
-          this,
-          dst,
-          src,
-          true);
+        apply<decltype(degree)::value, false>(dst, src);
       });
       for (const unsigned int i : matrix_free->get_constrained_dofs())
         dst.local_element(i) = src.local_element(i);
@@ -375,13 +416,7 @@ namespace cellfront
              ExcMessage("MomentumOperator::subtract_plain() before "
                         "set_coefficients()."));
       with_degree([&](auto degree) {
-        matrix_free->cell_loop(
-          &MomentumOperator::template apply_cells<decltype(degree)::value,
-                                                  true>,
-          this,
-          dst,
-          u,
-          false);
+        apply<decltype(degree)::value, true>(dst, u);
       });
     }
 
@@ -410,6 +445,42 @@ namespace cellfront
                                                FullMatrix<double>(n, n));
       std::vector<types::global_dof_index> indices(n);
       with_degree([&](auto degree) {
+        // The do-nothing faces' matrices first, each added to its cell's
+        // (FEFaceEvaluation's dofs are the cell's, numbered as
+        // FEEvaluation's).
+        std::map<unsigned int, FullMatrix<double>> face_matrices;
+        if (!face_viscosity.empty())
+          {
+            FaceEvaluation<decltype(degree)::value> face_phi(*matrix_free,
+                                                             true);
+            const unsigned int first = matrix_free->n_inner_face_batches();
+            for (unsigned int b = 0; b < boundary_face_row.size(); ++b)
+              {
+                if (boundary_face_row[b] < 0)
+                  continue;
+                const unsigned int face = first + b;
+                face_phi.reinit(face);
+                const auto &info = matrix_free->get_face_info(face);
+                for (unsigned int j = 0; j < n; ++j)
+                  {
+                    for (unsigned int i = 0; i < n; ++i)
+                      face_phi.begin_dof_values()[i] = i == j ? 1. : 0.;
+                    apply_face_local(face_phi, boundary_face_row[b]);
+                    for (unsigned int lane = 0;
+                         lane
+                         < matrix_free->n_active_entries_per_face_batch(face);
+                         ++lane)
+                      {
+                        auto &matrix = face_matrices[info.cells_interior[lane]];
+                        if (matrix.m() == 0)
+                          matrix.reinit(n, n);
+                        for (unsigned int i = 0; i < n; ++i)
+                          matrix(numbering[i], numbering[j])
+                            += face_phi.begin_dof_values()[i][lane];
+                      }
+                  }
+              }
+          }
         CellEvaluation<decltype(degree)::value> phi(*matrix_free);
         for (unsigned int batch = 0; batch < matrix_free->n_cell_batches();
              ++batch)
@@ -431,6 +502,10 @@ namespace cellfront
                  lane < matrix_free->n_active_entries_per_cell_batch(batch);
                  ++lane)
               {
+                const auto face_matrix
+                  = face_matrices.find(batch * n_lanes_max + lane);
+                if (face_matrix != face_matrices.end())
+                  matrices[lane].add(1., face_matrix->second);
                 matrix_free->get_cell_iterator(batch, lane)
                   ->get_dof_indices(indices);
                 cell_matrix(batch * n_lanes_max + lane,

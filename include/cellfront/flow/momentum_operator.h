@@ -39,9 +39,9 @@ namespace cellfront
      * form of ViscousTerm's volume part with TimeDerivativeTerm's mass
      * coefficient, on the same Gauss points (degree + 1 per direction), and
      * ViscousTerm's face term -(mu (grad u)^T n, v) on the do-nothing sides
-     * (with the material's mu at the face points), evaluated from each
-     * boundary cell's own values, so that one cell kernel gives vmult(),
-     * the diagonal and the matrix.
+     * (with the material's mu at the face points), on the boundary faces
+     * alone (MatrixFree's loop over cells and boundary faces); the diagonal
+     * and the matrix add each such face's matrix to its cell's.
      */
     template <int dim>
     class MomentumOperator : public dealii::Subscriptor
@@ -201,6 +201,36 @@ namespace cellfront
       void
       apply_local(CellEvaluation<degree> &phi) const;
 
+      /// The do-nothing face term on one boundary face batch, from phi's
+      /// dof values (the cell's) into them; mu from face_viscosity[row].
+      template <int degree>
+      void
+      apply_face_local(FaceEvaluation<degree> &phi, const int row) const;
+
+      /// dst (+ or -) = A src: the cells' loop, with the boundary faces'
+      /// where there are do-nothing sides (dst zeroed first unless
+      /// `subtract_plain`, as apply_cells()).
+      template <int degree, bool subtract_plain>
+      void
+      apply(VectorType &dst, const VectorType &src) const;
+
+      /// The do-nothing face term of apply_cells() on the boundary faces.
+      template <int degree, bool subtract_plain>
+      void
+      apply_boundary_faces(
+        const MatrixFreeType                        &data,
+        VectorType                                  &dst,
+        const VectorType                            &src,
+        const std::pair<unsigned int, unsigned int> &faces) const;
+
+      /// The inner faces carry no term.
+      void
+      skip_inner_faces(const MatrixFreeType &,
+                       VectorType &,
+                       const VectorType &,
+                       const std::pair<unsigned int, unsigned int> &) const
+      {}
+
       /// dst += A src on the batches; with `subtract_plain`, dst -= A src
       /// with src read without constraints.
       template <int degree, bool subtract_plain>
@@ -237,10 +267,11 @@ namespace cellfront
       /// Per cell batch and quadrature point: rho alpha0/dt, mu and rho.
       dealii::Table<2, core::VectorizedDouble> reaction, viscosity, rho_table;
       double                                   min_density = 1.;
-      /// Per cell batch and face: the row of face_viscosity with mu at the
-      /// face's points (0 in lanes whose face is not on a do-nothing side),
-      /// or -1 where no lane's face is.
-      dealii::Table<2, int> face_row;
+      /// Per boundary face batch (from the first after the inner ones): the
+      /// row of face_viscosity with mu at its points, or -1 if its side is
+      /// not a do-nothing side; the cell batches with such a face.
+      std::vector<int>          boundary_face_row;
+      std::vector<unsigned int> do_nothing_cell_batches;
       /// Per cell batch: whether set_coefficients() changed its coefficients
       /// (or it has do-nothing faces); per cell (batch * lanes + lane): its
       /// part of the diagonal, (dof, value) pairs, empty until computed.
