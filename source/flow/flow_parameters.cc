@@ -73,6 +73,18 @@ namespace cellfront
                     "degree').",
                     this->prm,
                     Patterns::Integer(0, 12));
+      add_parameter(
+        "momentum coarse aggregation",
+        momentum_coarse_aggregation,
+        "Matrix-free multigrid: how ML coarsens the Q1 level. 'smoothed': "
+        "smoothed aggregation. 'plain': the aggregates' prolongator "
+        "unsmoothed, whose hierarchy and set-up take far less memory and "
+        "time. Measured (doc/benchmarks/momentum_multigrid.md, 'The coarse "
+        "level's aggregation'): plain takes a fifth less memory in the 3D "
+        "scene at R/8 for the same iterations, but more iterations at a "
+        "viscosity ratio of 100 and in 2D.",
+        this->prm,
+        Patterns::Selection("smoothed|plain"));
       add_parameter("momentum AMG coarse size",
                     momentum_coarse_size,
                     "ML coarsens the momentum operator until a level has at "

@@ -63,7 +63,8 @@ namespace cellfront
                             const Epetra_RowMatrix            &matrix,
                             std::vector<double>               &null_space,
                             const unsigned int                 coarse_size,
-                            const bool higher_order_elements)
+                            const bool higher_order_elements,
+                            const bool smoothed_aggregation)
     {
       TrilinosWrappers::PreconditionAMG::AdditionalData data;
       data.elliptic              = true;
@@ -82,6 +83,8 @@ namespace cellfront
       // on every build is pure overhead.
       list.set("ML validate parameter list", false);
       list.set("coarse: max size", static_cast<int>(coarse_size));
+      if (!smoothed_aggregation)
+        list.set("aggregation: damping factor", 0.);
       amg.initialize(matrix, list);
     }
 
@@ -92,12 +95,14 @@ namespace cellfront
                                const Epetra_RowMatrix &,
                                std::vector<double> &,
                                const unsigned int,
+                               const bool,
                                const bool);
     template void
     initialize_momentum_amg<3>(TrilinosWrappers::PreconditionAMG &,
                                const Epetra_RowMatrix &,
                                std::vector<double> &,
                                const unsigned int,
+                               const bool,
                                const bool);
   } // namespace flow
 } // namespace cellfront

@@ -50,10 +50,12 @@ namespace cellfront
       const FlowDoFs<dim>                   &dofs,
       const std::vector<types::boundary_id> &do_nothing_sides,
       const unsigned int                     n_coarse_rows,
-      const unsigned int                     chebyshev_degree)
+      const unsigned int                     chebyshev_degree,
+      const bool                             smoothed)
     {
-      coarse_size     = n_coarse_rows;
-      smoother_degree = chebyshev_degree;
+      coarse_size          = n_coarse_rows;
+      smoother_degree      = chebyshev_degree;
+      smoothed_aggregation = smoothed;
       fine_constraints
         = homogeneous(dofs.velocity_constraints, dofs.velocity_relevant);
       // The pressure beside the velocity: MatrixFreeRhs evaluates the
@@ -161,7 +163,8 @@ namespace cellfront
                                    coarse_matrix.trilinos_matrix(),
                                    null_space,
                                    coarse_size,
-                                   false);
+                                   false,
+                                   smoothed_aggregation);
     }
 
 

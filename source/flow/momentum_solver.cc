@@ -53,7 +53,9 @@ namespace cellfront
           multigrid->reinit(dofs,
                             dofs.boundary_conditions.do_nothing_sides(),
                             parameters.momentum_coarse_size,
-                            parameters.smoother_degree(dim));
+                            parameters.smoother_degree(dim),
+                            parameters.momentum_coarse_aggregation
+                              == "smoothed");
         }
       else
         compute_null_space();

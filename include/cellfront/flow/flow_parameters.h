@@ -47,6 +47,10 @@ namespace cellfront
       unsigned int momentum_coarse_size = 100;
       /// 'momentum smoother degree' (0: by dimension, smoother_degree()).
       unsigned int momentum_smoother_degree = 0;
+      /// 'momentum coarse aggregation': the matrix-free multigrid's Q1
+      /// level by ML's smoothed aggregation, or by plain aggregation (the
+      /// tentative prolongator unsmoothed: less memory).
+      std::string momentum_coarse_aggregation = "smoothed";
       /// 'momentum AMG operator': build the AMG from the couplings of each
       /// velocity component with itself only.
       std::string momentum_amg_operator         = "component blocks";

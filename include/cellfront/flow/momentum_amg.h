@@ -39,14 +39,17 @@ namespace cellfront
     /// ML smoothed aggregation for a momentum matrix: elliptic, two
     /// Chebyshev sweeps, the rigid motions `null_space` (RigidMotions) as
     /// its near-null space, at most `coarse_size` rows on the coarsest
-    /// level. `higher_order_elements` for an element of degree above one.
-    /// ML keeps pointers to `matrix` and `null_space`.
+    /// level. `higher_order_elements` for an element of degree above one;
+    /// without `smoothed_aggregation`, plain aggregation (the tentative
+    /// prolongator, not smoothed). ML keeps pointers to `matrix` and
+    /// `null_space`.
     template <int dim>
     void
     initialize_momentum_amg(dealii::TrilinosWrappers::PreconditionAMG &amg,
                             const Epetra_RowMatrix                    &matrix,
                             std::vector<double> &null_space,
                             const unsigned int   coarse_size,
-                            const bool           higher_order_elements);
+                            const bool           higher_order_elements,
+                            const bool           smoothed_aggregation = true);
   } // namespace flow
 } // namespace cellfront

@@ -51,12 +51,14 @@ namespace cellfront
       /// For the current dofs of `dofs` (its velocity constraints give
       /// which dofs are constrained; their values are ignored) and the
       /// do-nothing sides `do_nothing_sides`. `coarse_size`: rows of the
-      /// AMG's coarsest level; `smoother_degree`: the Chebyshev degree.
+      /// AMG's coarsest level; `smoother_degree`: the Chebyshev degree;
+      /// `smoothed_aggregation`: the AMG's (else plain aggregation).
       void
       reinit(const FlowDoFs<dim>                           &dofs,
              const std::vector<dealii::types::boundary_id> &do_nothing_sides,
              const unsigned int                             coarse_size,
-             const unsigned int smoother_degree = 4);
+             const unsigned int                             smoother_degree = 4,
+             const bool smoothed_aggregation = true);
 
       /// The fine operator's coefficients at `time` for the mass
       /// coefficient alpha0 / dt. The preconditioner stays as last built: it
@@ -126,8 +128,9 @@ namespace cellfront
       dealii::TrilinosWrappers::SparseMatrix    coarse_matrix;
       dealii::TrilinosWrappers::PreconditionAMG coarse_amg;
       std::vector<double>                       null_space;
-      unsigned int                              coarse_size     = 100;
-      unsigned int                              smoother_degree = 4;
+      unsigned int                              coarse_size          = 100;
+      unsigned int                              smoother_degree      = 4;
+      bool                                      smoothed_aggregation = true;
 
       /// The cycle's work vectors.
       mutable VectorType residual, coarse_residual, coarse_correction;
