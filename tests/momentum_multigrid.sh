@@ -3,7 +3,8 @@
 # preconditioner = matrix-free multigrid') against AMG on the assembled
 # matrix: the 2D detachment onset scene (tests/detachment_onset.prm.in; also
 # on two ranks) and the 3D one (tests/detachment_3d_onset.prm.in) must end
-# in the same state to the solver tolerance.
+# in the same state to the solver tolerance; the 3D one also with the
+# coarse level by plain aggregation ('momentum coarse aggregation = plain').
 # The tolerance: both solve every momentum system to a residual of
 # tol |b| (tol = 1e-8, the scenes' 'linear solver tolerance'), so each
 # velocity is off by at most kappa tol relative, kappa the condition number
@@ -19,15 +20,16 @@ cf_setup "$@"
 mpi=(mpirun --allow-run-as-root --oversubscribe)
 tolerance=1e-6
 
-# scene NAME TEST PRECONDITIONER: $work/NAME.prm, the scene of the test
-# TEST (tests/TEST.prm.in) with the given preconditioner, its output into
-# out_NAME.
+# scene NAME TEST PRECONDITIONER [AGGREGATION]: $work/NAME.prm, the scene
+# of the test TEST (tests/TEST.prm.in) with the given preconditioner (and
+# coarse aggregation, default smoothed), its output into out_NAME.
 scene() {
   {
     sed "s#@CMAKE_SOURCE_DIR@#$src#" "$src/tests/$2.prm.in"
     cat <<PRM
 subsection flow solver
   set momentum preconditioner = $3
+  set momentum coarse aggregation = ${4:-smoothed}
 end
 subsection simulation control
   set output directory = out_$1
@@ -40,11 +42,13 @@ scene mf_2d detachment_onset "matrix-free multigrid"
 scene mf_2d_two_ranks detachment_onset "matrix-free multigrid"
 scene amg_3d detachment_3d_onset AMG
 scene mf_3d detachment_3d_onset "matrix-free multigrid"
+scene mf_3d_plain detachment_3d_onset "matrix-free multigrid" plain
 cf_run amg_2d > /dev/null
 cf_run mf_2d > /dev/null
 (cd "$work" && "${mpi[@]}" -np 2 "$exe" mf_2d_two_ranks.prm > /dev/null)
 cf_run amg_3d > /dev/null
 cf_run mf_3d > /dev/null
+cf_run mf_3d_plain > /dev/null
 
 last() { cf_last "$work/out_$1/cells.csv" "$2"; }
 # How far the cell moved: its centre at the end less at the start.
@@ -59,10 +63,12 @@ for run in mf_2d mf_2d_two_ranks; do
   cf_check_relative "2D onset, $run against AMG: x_c travelled" \
     "$(moved $run)" "$(moved amg_2d)" "$tolerance"
 done
-for column in D12 theta D_profile max_bond_force; do
-  cf_check_relative "3D onset, mf_3d against AMG: $column at the end" \
-    "$(last mf_3d $column)" "$(last amg_3d $column)" "$tolerance"
+for run in mf_3d mf_3d_plain; do
+  for column in D12 theta D_profile max_bond_force; do
+    cf_check_relative "3D onset, $run against AMG: $column at the end" \
+      "$(last $run $column)" "$(last amg_3d $column)" "$tolerance"
+  done
+  cf_check_relative "3D onset, $run against AMG: x_c travelled" \
+    "$(moved $run)" "$(moved amg_3d)" "$tolerance"
 done
-cf_check_relative "3D onset, mf_3d against AMG: x_c travelled" \
-  "$(moved mf_3d)" "$(moved amg_3d)" "$tolerance"
 cf_finish "momentum multigrid checks: OK"
