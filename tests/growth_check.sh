@@ -39,7 +39,7 @@ subsection simulation control
 end
 PRM
   local status=0
-  (cd "$work/$1" && cf_mpi_session "$work/$1/mpi" \
+  (cd "$work/$1" && cf_mpi_tmpdir "$work/$1/mpi" \
     && "$exe" run.prm > out.txt 2>&1) || status=$?
   echo "$status" > "$work/$1/status"
 }

@@ -19,7 +19,7 @@ run_case() { # name regex
   mkdir -p "$case_dir"
   local start end status out
   start=$(date +%s.%N)
-  out=$(cd "$case_dir" && cf_mpi_session "$case_dir/mpi" \
+  out=$(cd "$case_dir" && cf_mpi_tmpdir "$case_dir/mpi" \
     && timeout 30 "$exe" "$dir/$name.prm" 2>&1)
   status=$?
   end=$(date +%s.%N)
@@ -52,7 +52,7 @@ run_case() { # name regex
     fi
   } > "$work/$name.result"
 }
-export -f run_case cf_mpi_session
+export -f run_case cf_mpi_tmpdir
 export exe dir work limit
 
 n=0

@@ -40,19 +40,19 @@ cf_cleanup() {
 # without its daemon (about 20% faster), and cf_mpirun, the mpirun command
 # line to start ranks with: "${cf_mpirun[@]}" -np 2 "$exe" SCENE.prm.
 # Such singletons all take job family 0, so two at once would share, and
-# remove under each other, the session folder /tmp/ompi.HOST.UID/jf.0:
-# each script has its own (cf_mpi_session gives a run started beside
-# another of the same script its own as well).
+# remove under each other, Open MPI's run-time folder
+# /tmp/ompi.HOST.UID/jf.0: each script has its own (cf_mpi_tmpdir gives a
+# run started beside another of the same script its own as well).
 cf_mpi_environment() {
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
   export OMPI_MCA_ess_singleton_isolated=1
-  cf_mpi_session "$work/mpi"
+  cf_mpi_tmpdir "$work/mpi"
   cf_mpirun=(mpirun --allow-run-as-root --oversubscribe)
 }
 
-# cf_mpi_session FOLDER: Open MPI's session files of the runs started from
+# cf_mpi_tmpdir FOLDER: Open MPI's run-time files of the runs started from
 # here on go below FOLDER (created).
-cf_mpi_session() {
+cf_mpi_tmpdir() {
   mkdir -p "$1"
   export OMPI_MCA_orte_tmpdir_base=$1
 }

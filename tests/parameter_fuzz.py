@@ -144,7 +144,7 @@ def run(job):
         with open(os.path.join(work, 'mutant.prm'), 'w') as f:
             f.write(text)
         # A singleton without its daemon starts faster; such singletons all
-        # take job family 0, so each mutant keeps Open MPI's session files
+        # take job family 0, so each mutant keeps Open MPI's run-time files
         # in its own folder (two at once would remove each other's).
         try:
             p = subprocess.run(
