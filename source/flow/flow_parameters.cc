@@ -127,7 +127,7 @@ namespace cellfront
         "multigrid' with convection 'none' or 'explicit', 'AMG' with "
         "'semi-implicit' (the matrix-free path, with its right-hand sides "
         "evaluated without a matrix too, takes less than half the wall per "
-        "step in 3D and holds 40% of the memory; in 2D it is about 1.2 times as "
+        "step in 3D and holds under a third of the memory; in 2D it is about 1.2 times as "
         "fast: doc/benchmarks/momentum_multigrid.md). 'AMG': ML AMG on the assembled "
         "momentum matrix (the entries 'momentum AMG ...' and 'momentum "
         "matrix assembly' apply). 'matrix-free multigrid': no momentum "

@@ -172,14 +172,6 @@ namespace cellfront
         return *matrix_free;
       }
 
-      /// The degrees the kernels are compiled for (deal.II's diagonal and
-      /// matrix need a degree fixed at compile time).
-      static bool
-      supports_degree(const unsigned int degree)
-      {
-        return degree >= 1 && degree <= 4;
-      }
-
       template <int degree>
       using CellEvaluation = dealii::FEEvaluation<dim,
                                                   degree,
