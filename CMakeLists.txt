@@ -59,6 +59,7 @@ separate_arguments(_matrix_free_flags UNIX_COMMAND "${CELLFRONT_MATRIX_FREE_FLAG
 set_property(SOURCE
   ${CMAKE_SOURCE_DIR}/source/flow/momentum_operator.cc
   ${CMAKE_SOURCE_DIR}/source/flow/matrix_free_rhs.cc
+  ${CMAKE_SOURCE_DIR}/source/flow/pressure_multigrid.cc
   ${CMAKE_SOURCE_DIR}/source/core/matrix_free_instantiations.cc
   ${CMAKE_SOURCE_DIR}/source/core/matrix_free_face_instantiations.cc
   APPEND PROPERTY COMPILE_OPTIONS ${_matrix_free_flags})

@@ -98,11 +98,11 @@ cellfront_script_test(capsule_shear.area_conservation area_conservation.sh
   cellfront "area checks: OK")
 # Detachment: bonds at the start, the trailing edge releases first, detached
 # at 1.6 Pa but not at 0.4 Pa, from two short coarse runs.
-# The matrix-free multigrid momentum preconditioner against AMG: the 2D
-# (1 and 2 ranks) and 3D detachment onset scenes end in the same state to the
-# solver tolerance (55 s on an idle machine).
+# The matrix-free multigrid momentum and pressure preconditioners against
+# AMG: the 2D (1 and 2 ranks) and 3D detachment onset scenes end in the same
+# state to the solver tolerance (65 s on an idle machine).
 cellfront_script_test(momentum_multigrid.onset momentum_multigrid.sh
-  cellfront "momentum multigrid checks: OK")
+  cellfront "matrix-free multigrid checks: OK")
 set_tests_properties(momentum_multigrid.onset PROPERTIES PROCESSORS 2)
 # Semi-implicit convection puts u into the momentum operator, which the
 # matrix-free one does not have: refused before any work, naming both entries.

@@ -42,6 +42,43 @@ namespace cellfront
 
     template <int dim>
     void
+    make_increment_constraints(
+      const DoFHandler<dim>         &dof_handler,
+      const BoundaryConditions<dim> &boundary_conditions,
+      AffineConstraints<double>     &constraints)
+    {
+      IndexSet relevant;
+      DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
+      constraints.clear();
+      constraints.reinit(relevant);
+      DoFTools::make_hanging_node_constraints(dof_handler, constraints);
+      boundary_conditions.make_pressure_constraints(dof_handler, constraints);
+      if (boundary_conditions.pressure_has_null_space())
+        {
+          // Pin one unconstrained dof. With a right-hand side orthogonal to
+          // the constants (see PressureProjection) this gives the singular
+          // system's solution up to a constant, but CG then works on a
+          // definite matrix and does not stagnate.
+          const MPI_Comm          communicator = dof_handler.get_communicator();
+          types::global_dof_index pinned       = numbers::invalid_dof_index;
+          if (Utilities::MPI::this_mpi_process(communicator) == 0)
+            for (const auto i : dof_handler.locally_owned_dofs())
+              if (!constraints.is_constrained(i))
+                {
+                  pinned = i;
+                  break;
+                }
+          pinned = Utilities::MPI::broadcast(communicator, pinned, 0);
+          if (relevant.is_element(pinned))
+            constraints.add_line(pinned);
+        }
+      constraints.close();
+    }
+
+
+
+    template <int dim>
+    void
     FlowDoFs<dim>::distribute(const double time)
     {
       velocity.distribute_dofs(fe_velocity);
@@ -65,30 +102,9 @@ namespace cellfront
                                                pressure_constraints);
       pressure_constraints.close();
 
-      increment_constraints.clear();
-      increment_constraints.reinit(pressure_relevant);
-      DoFTools::make_hanging_node_constraints(pressure, increment_constraints);
-      boundary_conditions.make_pressure_constraints(pressure,
-                                                    increment_constraints);
-      if (boundary_conditions.pressure_has_null_space())
-        {
-          // Pin one unconstrained dof. With a right-hand side orthogonal to
-          // the constants (see PressureProjection) this gives the singular
-          // system's solution up to a constant, but CG then works on a
-          // definite matrix and does not stagnate.
-          types::global_dof_index pinned = numbers::invalid_dof_index;
-          if (Utilities::MPI::this_mpi_process(mpi_communicator) == 0)
-            for (const auto i : pressure_owned)
-              if (!increment_constraints.is_constrained(i))
-                {
-                  pinned = i;
-                  break;
-                }
-          pinned = Utilities::MPI::broadcast(mpi_communicator, pinned, 0);
-          if (pressure_relevant.is_element(pinned))
-            increment_constraints.add_line(pinned);
-        }
-      increment_constraints.close();
+      make_increment_constraints(pressure,
+                                 boundary_conditions,
+                                 increment_constraints);
 
       h_min
         = GridTools::minimal_cell_diameter(triangulation) / std::sqrt(1. * dim);
@@ -158,6 +174,14 @@ namespace cellfront
       sp.compress();
     }
 
+    template void
+    make_increment_constraints(const DoFHandler<2> &,
+                               const BoundaryConditions<2> &,
+                               AffineConstraints<double> &);
+    template void
+    make_increment_constraints(const DoFHandler<3> &,
+                               const BoundaryConditions<3> &,
+                               AffineConstraints<double> &);
     template class FlowDoFs<2>;
     template class FlowDoFs<3>;
   } // namespace flow

@@ -140,6 +140,20 @@ namespace cellfront
         "does not depend on u).",
         this->prm,
         Patterns::Selection("automatic|AMG|matrix-free multigrid"));
+      add_parameter(
+        "pressure preconditioner",
+        pressure_preconditioner,
+        "The pressure solves' preconditioners. 'AMG': ML AMG on the "
+        "assembled Laplace matrix of the increment and, for the rotational "
+        "update, CG with AMG on the assembled pressure mass matrix, both "
+        "built once per mesh. 'matrix-free multigrid': no pressure matrix; "
+        "the Laplacian by CG with geometric multigrid on the mesh coarsened "
+        "level by level (Chebyshev smoothing, AMG on the coarsest mesh's "
+        "matrix), the mass matrix by CG with its inverse diagonal "
+        "(doc/benchmarks/momentum_multigrid.md, 'The pressure without a "
+        "matrix').",
+        this->prm,
+        Patterns::Selection("AMG|matrix-free multigrid"));
       add_parameter("linear solver tolerance",
                     linear_solver_tolerance,
                     "Krylov solvers stop at this residual relative to the "

@@ -20,6 +20,15 @@ namespace cellfront
   {
     using namespace dealii;
 
+    namespace
+    {
+      // The Chebyshev degree of the pressure multigrid's smoother. Degree 1
+      // took the least wall of 1, 2 and 4 in the 3D and the 2D scene
+      // (doc/benchmarks/momentum_multigrid.md, "The pressure without a
+      // matrix"): more iterations, but each much cheaper.
+      constexpr unsigned int pressure_smoother_degree = 1;
+    } // namespace
+
     template <int dim>
     PressureProjection<dim>::PressureProjection(
       const FlowDoFs<dim>      &dofs,
@@ -39,6 +48,17 @@ namespace cellfront
     PressureProjection<dim>::reinit()
     {
       const bool rotational = parameters.rotational;
+      matrix_free
+        = parameters.pressure_preconditioner == "matrix-free multigrid";
+      if (matrix_free)
+        {
+          laplace_preconditioner.clear();
+          mass_preconditioner.clear();
+          laplace_matrix.clear();
+          mass_matrix.clear();
+          multigrid.reinit(dofs, rotational, pressure_smoother_degree);
+          return;
+        }
       {
         TrilinosWrappers::SparsityPattern sp;
         dofs.make_pressure_sparsity(dofs.increment_constraints, sp);
@@ -123,10 +143,16 @@ namespace cellfront
                                                         nullptr);
       {
         TimerOutput::Scope scope(timer, "solve pressure");
-        last_iterations = solve_cg(laplace_matrix,
-                                   laplace_preconditioner,
-                                   increment_rhs,
-                                   phi);
+        last_iterations
+          = matrix_free ?
+              multigrid.solve_laplace(increment_rhs,
+                                      phi,
+                                      absolute_tolerance(increment_rhs),
+                                      parameters.linear_solver_max_iterations) :
+              solve_cg(laplace_matrix,
+                       laplace_preconditioner,
+                       increment_rhs,
+                       phi);
         dofs.increment_constraints.distribute(phi);
         if (dofs.boundary_conditions.pressure_has_null_space())
           {
@@ -146,10 +172,16 @@ namespace cellfront
           // p -= Pi(mu div u^{n+1}), the L2 projection onto the pressure space.
           TimerOutput::Scope scope(timer, "rotational correction");
           VectorType         correction;
-          solve_cg(mass_matrix,
-                   mass_preconditioner,
-                   rotational_rhs,
-                   correction);
+          if (matrix_free)
+            multigrid.solve_mass(rotational_rhs,
+                                 correction,
+                                 absolute_tolerance(rotational_rhs),
+                                 parameters.linear_solver_max_iterations);
+          else
+            solve_cg(mass_matrix,
+                     mass_preconditioner,
+                     rotational_rhs,
+                     correction);
           dofs.pressure_constraints.distribute(correction);
           p_new.add(-1., correction);
         }
@@ -283,6 +315,15 @@ namespace cellfront
 
 
     template <int dim>
+    double
+    PressureProjection<dim>::absolute_tolerance(const VectorType &rhs) const
+    {
+      return parameters.linear_solver_tolerance * rhs.l2_norm() + 1e-300;
+    }
+
+
+
+    template <int dim>
     unsigned int
     PressureProjection<dim>::solve_cg(
       const TrilinosWrappers::SparseMatrix    &matrix,
@@ -292,8 +333,7 @@ namespace cellfront
     {
       solution.reinit(rhs);
       SolverControl        control(parameters.linear_solver_max_iterations,
-                            parameters.linear_solver_tolerance * rhs.l2_norm()
-                              + 1e-300);
+                            absolute_tolerance(rhs));
       SolverCG<VectorType> solver(control);
       solver.solve(matrix, solution, rhs, preconditioner);
       return control.last_step();

@@ -19,6 +19,16 @@ namespace cellfront
     template <int dim>
     class BoundaryConditions;
 
+    /// The pressure increment's constraints on `dof_handler` (the pressure's
+    /// mesh or a coarser one): hanging nodes, phi = 0 on the open sides,
+    /// periodicity and, without an open side, one pinned dof.
+    template <int dim>
+    void
+    make_increment_constraints(
+      const dealii::DoFHandler<dim>     &dof_handler,
+      const BoundaryConditions<dim>     &boundary_conditions,
+      dealii::AffineConstraints<double> &constraints);
+
     /**
      * The Taylor-Hood spaces Q_k^dim / Q_{k-1} of the flow on one mesh: the
      * elements, both DoFHandlers, their owned and relevant dofs and the

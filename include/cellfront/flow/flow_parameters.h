@@ -68,6 +68,11 @@ namespace cellfront
       /// assembled, explicit or no convection only), or 'automatic'.
       std::string momentum_preconditioner = "automatic";
 
+      /// 'pressure preconditioner': 'AMG' on the assembled pressure Laplace
+      /// and mass matrices, or 'matrix-free multigrid' (PressureMultigrid;
+      /// no pressure matrix but the coarsest mesh's).
+      std::string pressure_preconditioner = "AMG";
+
       /// Whether the momentum solve of a `dim`-dimensional flow is
       /// matrix-free: chosen so, or 'automatic' without semi-implicit
       /// convection (where it is measured faster in 2D and 3D;

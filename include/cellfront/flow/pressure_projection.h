@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cellfront/flow/flow_dofs.h>
+#include <cellfront/flow/pressure_multigrid.h>
 #include <cellfront/flow/time_history.h>
 
 #include <deal.II/base/timer.h>
@@ -24,7 +25,9 @@ namespace cellfront
      *   (grad phi, grad q) = -(alpha0 chi / dt) (div u~^{n+1}, q),
      * and the update p^{n+1} = p^n + phi (rotational form: minus the L2
      * projection of mu div u~^{n+1}). Its Laplace and mass matrices and their
-     * AMGs are built once per mesh.
+     * AMGs are built once per mesh ('flow solver/pressure preconditioner =
+     * AMG'), or neither is assembled and both are applied cell by cell
+     * (PressureMultigrid).
      */
     template <int dim>
     class PressureProjection
@@ -91,6 +94,9 @@ namespace cellfront
                const dealii::TrilinosWrappers::PreconditionAMG &preconditioner,
                const VectorType                                &rhs,
                VectorType                                      &solution) const;
+      /// The solves' stopping residual: the relative tolerance times |rhs|.
+      double
+      absolute_tolerance(const VectorType &rhs) const;
       void
       remove_mean(VectorType &v_owned, const VectorType &v_ghosted) const;
 
@@ -103,7 +109,11 @@ namespace cellfront
       dealii::TrilinosWrappers::SparseMatrix    mass_matrix;
       dealii::TrilinosWrappers::PreconditionAMG laplace_preconditioner;
       dealii::TrilinosWrappers::PreconditionAMG mass_preconditioner;
-      unsigned int                              last_iterations = 0;
+      /// 'matrix-free multigrid': the operators and preconditioners, in
+      /// place of the four above.
+      PressureMultigrid<dim> multigrid;
+      bool                   matrix_free     = false;
+      unsigned int           last_iterations = 0;
     };
   } // namespace flow
 } // namespace cellfront
