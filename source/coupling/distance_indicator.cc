@@ -132,10 +132,22 @@ namespace cellfront
               std::fill(values.begin(), values.end(), 1.);
             return;
           }
+        // In 3D the points of one cell in a row share what they can
+        // (front::TriangleGrid::QueryHint).
+        [[maybe_unused]] std::
+          conditional_t<dim == 3, front::TriangleGrid::QueryHint, int>
+            hint{};
+        if constexpr (dim == 3)
+          grid.restrict_hint(centre, half_box, eps, hint);
         for (unsigned int q = 0; q < points.size(); ++q)
-          values[q] = std::min(
-            1.,
-            values[q] + heaviside(-grid.signed_distance(points[q], eps), eps));
+          {
+            double distance;
+            if constexpr (dim == 3)
+              distance = grid.signed_distance(points[q], eps, &hint);
+            else
+              distance = grid.signed_distance(points[q], eps);
+            values[q] = std::min(1., values[q] + heaviside(-distance, eps));
+          }
       };
       for (unsigned int i = 0; i < membranes.size(); ++i)
         {

@@ -145,43 +145,128 @@ namespace cellfront
 
 
 
+    void
+    TriangleGrid::restrict_hint(const Point<3> &centre,
+                                const double    radius,
+                                const double    reach,
+                                QueryHint      &hint) const
+    {
+      // Every triangle within reach of a point within radius of the centre
+      // overlaps a bin of the box centre +- (radius + reach), and its
+      // bounding sphere comes within radius + reach of the centre.
+      const double extent = radius + reach;
+      hint.candidates.clear();
+      int lo[3], hi[3];
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          lo[d] = bin(d, centre[d] - extent);
+          hi[d] = bin(d, centre[d] + extent);
+        }
+      for (int k = lo[2]; k <= hi[2]; ++k)
+        for (int j = lo[1]; j <= hi[1]; ++j)
+          for (int i = lo[0]; i <= hi[0]; ++i)
+            for (const unsigned int t : bins[i + n[0] * (j + n[1] * k)])
+              {
+                const double bound = extent + radii[t];
+                if (centre.distance_square(centroids[t]) <= bound * bound)
+                  hint.candidates.push_back(t);
+              }
+      std::sort(hint.candidates.begin(), hint.candidates.end());
+      hint.candidates.erase(std::unique(hint.candidates.begin(),
+                                        hint.candidates.end()),
+                            hint.candidates.end());
+      hint.restricted = true;
+    }
+
+
+
     bool
-    TriangleGrid::inside(const Point<3> &p) const
+    TriangleGrid::inside(const Point<3> &p, QueryHint *hint) const
     {
       for (unsigned int d = 0; d < 3; ++d)
         if (p[d] < lowest[d] || p[d] > highest[d])
           return false;
-      bool inside = false;
-      for (const unsigned int t : pencils[bin(1, p[1]) + n[1] * bin(2, p[2])])
+      // The x at which the ray along x through (p_y, p_z) crosses the
+      // surface; p is inside if an odd number of them lie beyond it.
+      std::vector<double>  own;
+      std::vector<double> &crossings = hint ? hint->crossings : own;
+      if (!hint || !hint->has_ray || hint->ray_y != p[1] || hint->ray_z != p[2])
         {
-          const auto     &v = triangles[t];
-          const Point<3> &a = x[v[0]], &b = x[v[1]], &c = x[v[2]];
-          const int       s = side(p, a, b, v[0], v[1]);
-          if (s == 0 || side(p, b, c, v[1], v[2]) != s
-              || side(p, c, a, v[2], v[0]) != s)
-            continue;
-          // Where the ray's line meets the triangle's plane.
-          const double wa = edge(p, b, c), wb = edge(p, c, a),
-                       wc = edge(p, a, b), sum = wa + wb + wc;
-          if (sum == 0.)
-            continue;
-          const double x_hit = (wa * a[0] + wb * b[0] + wc * c[0]) / sum;
-          if (x_hit > p[0])
-            inside = !inside;
+          crossings.clear();
+          for (const unsigned int t :
+               pencils[bin(1, p[1]) + n[1] * bin(2, p[2])])
+            {
+              const auto     &v = triangles[t];
+              const Point<3> &a = x[v[0]], &b = x[v[1]], &c = x[v[2]];
+              const int       s = side(p, a, b, v[0], v[1]);
+              if (s == 0 || side(p, b, c, v[1], v[2]) != s
+                  || side(p, c, a, v[2], v[0]) != s)
+                continue;
+              // Where the ray's line meets the triangle's plane.
+              const double wa = edge(p, b, c), wb = edge(p, c, a),
+                           wc = edge(p, a, b), sum = wa + wb + wc;
+              if (sum == 0.)
+                continue;
+              crossings.push_back((wa * a[0] + wb * b[0] + wc * c[0]) / sum);
+            }
+          if (hint)
+            {
+              hint->has_ray = true;
+              hint->ray_y   = p[1];
+              hint->ray_z   = p[2];
+            }
         }
+      bool inside = false;
+      for (const double x_hit : crossings)
+        if (x_hit > p[0])
+          inside = !inside;
       return inside;
     }
 
 
 
     double
-    TriangleGrid::signed_distance(const Point<3> &p, const double reach) const
+    TriangleGrid::signed_distance(const Point<3> &p,
+                                  const double    reach,
+                                  QueryHint      *hint) const
     {
-      double min_distance = std::numeric_limits<double>::max();
-      bool   near         = true;
+      double       min_distance = std::numeric_limits<double>::max();
+      unsigned int nearest      = static_cast<unsigned int>(-1);
+      const auto   distance_to  = [&](const unsigned int t) {
+        const auto &v = triangles[t];
+        return p.distance(closest_point(p, x[v[0]], x[v[1]], x[v[2]]));
+      };
+      // A triangle within reach is one the bins below hold, so starting
+      // from it changes only how many candidates are rejected early.
+      if (hint && hint->nearest < triangles.size())
+        {
+          const double d = distance_to(hint->nearest);
+          if (d <= reach)
+            {
+              min_distance = d;
+              nearest      = hint->nearest;
+            }
+        }
+      const auto consider = [&](const unsigned int t) {
+        // Only triangles that may come closer than both the closest so far
+        // and the reach.
+        const double bound = std::min(min_distance, reach) + radii[t];
+        if (t == nearest || p.distance_square(centroids[t]) > bound * bound)
+          return;
+        const double d = distance_to(t);
+        if (d < min_distance)
+          {
+            min_distance = d;
+            nearest      = t;
+          }
+      };
+      bool near = true;
       for (unsigned int d = 0; d < 3; ++d)
         near = near && p[d] + reach >= lowest[d] && p[d] - reach <= highest[d];
-      if (near)
+      if (near && hint && hint->restricted)
+        for (const unsigned int t : hint->candidates)
+          consider(t);
+      else if (near)
         {
           int lo[3], hi[3];
           for (unsigned int d = 0; d < 3; ++d)
@@ -193,22 +278,14 @@ namespace cellfront
             for (int j = lo[1]; j <= hi[1]; ++j)
               for (int i = lo[0]; i <= hi[0]; ++i)
                 for (const unsigned int t : bins[i + n[0] * (j + n[1] * k)])
-                  {
-                    // Only triangles that may come closer than both the
-                    // closest so far and the reach.
-                    const double bound
-                      = std::min(min_distance, reach) + radii[t];
-                    if (p.distance_square(centroids[t]) > bound * bound)
-                      continue;
-                    const auto &v = triangles[t];
-                    min_distance  = std::min(
-                      min_distance,
-                      p.distance(closest_point(p, x[v[0]], x[v[1]], x[v[2]])));
-                  }
+                  consider(t);
         }
+      if (hint)
+        hint->nearest
+          = min_distance <= reach ? nearest : static_cast<unsigned int>(-1);
       if (!(min_distance <= reach))
         min_distance = std::max(min_distance, 2. * reach + 1e-300);
-      return inside(p) ? -min_distance : min_distance;
+      return inside(p, hint) ? -min_distance : min_distance;
     }
   } // namespace front
 } // namespace cellfront

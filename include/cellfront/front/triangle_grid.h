@@ -31,17 +31,48 @@ namespace cellfront
     class TriangleGrid
     {
     public:
+      /// What queries at nearby points in a row can share (the quadrature
+      /// points of one mesh cell): the triangles that can be within reach
+      /// of any of them (restrict_hint()), gathered once instead of from the
+      /// bins at every point; the last point's nearest triangle, whose
+      /// distance bounds the next point's from the start, so that most
+      /// candidates are rejected by their bounding sphere; and the crossings
+      /// of the last ray, which a point with the same y and z reuses. The
+      /// distances within reach and the signs are those without it. One per
+      /// caller and surface.
+      struct QueryHint
+      {
+        bool                      restricted = false;
+        std::vector<unsigned int> candidates;
+        unsigned int              nearest = static_cast<unsigned int>(-1);
+        bool                      has_ray = false;
+        double                    ray_y = 0., ray_z = 0.;
+        std::vector<double>       crossings;
+      };
+
       TriangleGrid(const TriangulatedSurface &surface, const double bin_size);
 
       /// The signed distance of p (negative inside), exact when its
       /// magnitude is at most `reach`; otherwise a value of the right sign
       /// whose magnitude exceeds `reach`.
       double
-      signed_distance(const dealii::Point<3> &p, const double reach) const;
+      signed_distance(const dealii::Point<3> &p,
+                      const double            reach,
+                      QueryHint              *hint = nullptr) const;
+
+      /// Restricts the distance queries with `hint` to the triangles that
+      /// can lie within `reach` of a point within `radius` of `centre`:
+      /// queries at such points with that reach keep their answers, farther
+      /// points must not use the hint.
+      void
+      restrict_hint(const dealii::Point<3> &centre,
+                    const double            radius,
+                    const double            reach,
+                    QueryHint              &hint) const;
 
       /// Whether p lies inside the surface (the crossing test alone).
       bool
-      inside(const dealii::Point<3> &p) const;
+      inside(const dealii::Point<3> &p, QueryHint *hint = nullptr) const;
 
       /// The surface's bounding box (lowest and highest corner).
       std::pair<dealii::Point<3>, dealii::Point<3>>
