@@ -10,7 +10,11 @@
 // - the distance must be the same as the minimum over all triangles of the
 //   distance computed by projection onto the plane and the three edges
 //   (to round-off) wherever it is within reach, and beyond reach the grid
-//   must say so, for bins smaller and larger than the reach.
+//   must say so, for bins smaller and larger than the reach;
+// - the queries of a mesh cell's points with one QueryHint
+//   (restrict_hint(), the last nearest triangle, shared rays) must give the
+//   distances within reach and the signs of the queries without it, bit for
+//   bit.
 #include <cellfront/front/triangle_grid.h>
 #include <cellfront/front/triangulated_surface.h>
 
@@ -185,6 +189,51 @@ main()
             ok
               &= cellfront_tests::check(what + ": beyond reach is beyond reach",
                                         reach_errors == 0);
+
+            // The queries of a mesh cell's 3 x 3 x 3 Gauss points in a row
+            // with one QueryHint (restricted to the cell, x fastest, so that
+            // three points in a row share a ray) must give the same
+            // distances within reach and signs, bit for bit, as the queries
+            // without it.
+            std::mt19937                           cell_random(11);
+            std::uniform_real_distribution<double> c(-1.4, 1.4);
+            const double edge = 0.12, offset = 0.5 * edge * std::sqrt(0.6);
+            unsigned int n_hinted = 0, n_hinted_near = 0, hint_errors = 0;
+            for (unsigned int cell = 0; cell < 400; ++cell)
+              {
+                const Point<3> centre
+                  = center
+                    + Point<3>(c(cell_random), c(cell_random), c(cell_random));
+                front::TriangleGrid::QueryHint hint;
+                grid.restrict_hint(centre,
+                                   0.5 * edge * std::sqrt(3.),
+                                   reach,
+                                   hint);
+                for (int k = -1; k <= 1; ++k)
+                  for (int j = -1; j <= 1; ++j)
+                    for (int i = -1; i <= 1; ++i)
+                      {
+                        const Point<3> p = centre + offset * Point<3>(i, j, k);
+                        const double   plain = grid.signed_distance(p, reach);
+                        const double   hinted
+                          = grid.signed_distance(p, reach, &hint);
+                        ++n_hinted;
+                        if (std::abs(plain) <= reach)
+                          {
+                            ++n_hinted_near;
+                            hint_errors += hinted != plain;
+                          }
+                        else
+                          hint_errors += (hinted < 0) != (plain < 0)
+                                         || !(std::abs(hinted) > reach);
+                      }
+              }
+            std::cout << what << ": " << n_hinted
+                      << " cell points with a hint, " << n_hinted_near
+                      << " within reach, " << hint_errors << " differences"
+                      << std::endl;
+            ok &= cellfront_tests::check(what + ": hinted queries agree",
+                                         hint_errors == 0);
           }
     }
   return ok ? 0 : 1;
