@@ -243,6 +243,13 @@ namespace cellfront
             CellEntry                   entry;
             std::vector<Tensor<1, dim>> entry_offsets;
             entry.cell = cell;
+            // At most one contribution per candidate and point: one
+            // allocation per list instead of one per doubling.
+            const std::size_t most = candidates.size() * quadrature.size();
+            entry.marker.reserve(most);
+            entry.weight.reserve(most);
+            entry.q_index.reserve(most);
+            entry_offsets.reserve(most);
             // On an axis-parallel cell the Gauss points form a grid, and
             // the tensor-product kernel needs the 1D kernel at its n
             // coordinates per direction only: dim n instead of dim n^dim
