@@ -156,21 +156,11 @@ namespace cellfront
       // bounding sphere comes within radius + reach of the centre.
       const double extent = radius + reach;
       hint.candidates.clear();
-      int lo[3], hi[3];
-      for (unsigned int d = 0; d < 3; ++d)
-        {
-          lo[d] = bin(d, centre[d] - extent);
-          hi[d] = bin(d, centre[d] + extent);
-        }
-      for (int k = lo[2]; k <= hi[2]; ++k)
-        for (int j = lo[1]; j <= hi[1]; ++j)
-          for (int i = lo[0]; i <= hi[0]; ++i)
-            for (const unsigned int t : bins[i + n[0] * (j + n[1] * k)])
-              {
-                const double bound = extent + radii[t];
-                if (centre.distance_square(centroids[t]) <= bound * bound)
-                  hint.candidates.push_back(t);
-              }
+      for_each_near(centre, extent, [&](const unsigned int t) {
+        const double bound = extent + radii[t];
+        if (centre.distance_square(centroids[t]) <= bound * bound)
+          hint.candidates.push_back(t);
+      });
       std::sort(hint.candidates.begin(), hint.candidates.end());
       hint.candidates.erase(std::unique(hint.candidates.begin(),
                                         hint.candidates.end()),
@@ -267,19 +257,7 @@ namespace cellfront
         for (const unsigned int t : hint->candidates)
           consider(t);
       else if (near)
-        {
-          int lo[3], hi[3];
-          for (unsigned int d = 0; d < 3; ++d)
-            {
-              lo[d] = bin(d, p[d] - reach);
-              hi[d] = bin(d, p[d] + reach);
-            }
-          for (int k = lo[2]; k <= hi[2]; ++k)
-            for (int j = lo[1]; j <= hi[1]; ++j)
-              for (int i = lo[0]; i <= hi[0]; ++i)
-                for (const unsigned int t : bins[i + n[0] * (j + n[1] * k)])
-                  consider(t);
-        }
+        for_each_near(p, reach, consider);
       if (hint)
         hint->nearest
           = min_distance <= reach ? nearest : static_cast<unsigned int>(-1);

@@ -100,6 +100,27 @@ namespace cellfront
 
       int
       bin(const unsigned int direction, const double coordinate) const;
+
+      /// f(t) for every triangle t of the bins that the box p +- extent
+      /// overlaps (a triangle in several of them more than once).
+      template <typename F>
+      void
+      for_each_near(const dealii::Point<3> &p,
+                    const double            extent,
+                    const F                &f) const
+      {
+        int lo[3], hi[3];
+        for (unsigned int d = 0; d < 3; ++d)
+          {
+            lo[d] = bin(d, p[d] - extent);
+            hi[d] = bin(d, p[d] + extent);
+          }
+        for (int k = lo[2]; k <= hi[2]; ++k)
+          for (int j = lo[1]; j <= hi[1]; ++j)
+            for (int i = lo[0]; i <= hi[0]; ++i)
+              for (const unsigned int t : bins[i + n[0] * (j + n[1] * k)])
+                f(t);
+      }
     };
   } // namespace front
 } // namespace cellfront
