@@ -9,7 +9,6 @@
 
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/diagonal_matrix.h>
-#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/la_parallel_vector.h>
 #include <deal.II/lac/precondition.h>
 #include <deal.II/lac/solver_cg.h>
@@ -21,7 +20,6 @@
 #include <deal.II/dofs/dof_tools.h>
 
 #include <deal.II/fe/fe_q.h>
-#include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
 
 #include <deal.II/matrix_free/fe_evaluation.h>
@@ -41,28 +39,6 @@ namespace cellfront
   namespace flow
   {
     using namespace dealii;
-
-    template <int dim>
-    class PressureMultigrid<dim>::Hierarchy
-    {
-    public:
-      virtual ~Hierarchy() = default;
-
-      virtual unsigned int
-      solve_laplace(const VectorType  &rhs,
-                    VectorType        &solution,
-                    const double       tolerance,
-                    const unsigned int max_iterations) const = 0;
-      virtual unsigned int
-      solve_mass(const VectorType  &rhs,
-                 VectorType        &solution,
-                 const double       tolerance,
-                 const unsigned int max_iterations) const = 0;
-      virtual unsigned int
-      n_levels() const = 0;
-      virtual unsigned int
-      n_coarse_dofs() const = 0;
-    };
 
     namespace
     {
@@ -140,12 +116,6 @@ namespace cellfront
           return inverse_diagonal;
         }
 
-        types::global_dof_index
-        m() const
-        {
-          return matrix_free->get_dof_handler(dof_index).n_dofs();
-        }
-
         void
         vmult(LevelVector &dst, const LevelVector &src) const
         {
@@ -159,26 +129,12 @@ namespace cellfront
             dst.local_element(i) = src.local_element(i);
         }
 
-        void
-        Tvmult(LevelVector &dst, const LevelVector &src) const
+        /// PreconditionChebyshev's interface: the size, and the diagonal
+        /// (which it only reads when it is not given its own).
+        types::global_dof_index
+        m() const
         {
-          vmult(dst, src);
-        }
-
-        void
-        vmult_add(LevelVector &dst, const LevelVector &src) const
-        {
-          if (!product.partitioners_are_globally_compatible(
-                *dst.get_partitioner()))
-            product.reinit(dst, true);
-          vmult(product, src);
-          dst += product;
-        }
-
-        void
-        Tvmult_add(LevelVector &dst, const LevelVector &src) const
-        {
-          vmult_add(dst, src);
+          return matrix_free->get_dof_handler(dof_index).n_dofs();
         }
 
         double
@@ -187,6 +143,27 @@ namespace cellfront
           Assert(i == j, ExcNotImplemented());
           (void)j;
           return 1. / inverse_diagonal->get_vector()(i);
+        }
+
+        void
+        Tvmult(LevelVector &dst, const LevelVector &src) const
+        {
+          vmult(dst, src);
+        }
+
+        /// The operator's matrix into `matrix` (its sparsity made for the
+        /// MatrixFree's constraints `constraints`).
+        void
+        compute_matrix(const AffineConstraints<double> &constraints,
+                       TrilinosWrappers::SparseMatrix  &matrix) const
+        {
+          MatrixFreeTools::compute_matrix(
+            *matrix_free,
+            constraints,
+            matrix,
+            &ConstantCoefficientOperator::integrate,
+            this,
+            dof_index);
         }
 
       private:
@@ -226,13 +203,12 @@ namespace cellfront
         }
 
         std::shared_ptr<const MatrixFreeType>        matrix_free;
-        mutable LevelVector                          product;
         unsigned int                                 dof_index = 0;
         std::shared_ptr<DiagonalMatrix<LevelVector>> inverse_diagonal;
       };
 
       template <int dim, int degree>
-      class DegreeHierarchy : public PressureMultigrid<dim>::Hierarchy
+      class DegreeHierarchy : public PressureMultigrid<dim>
       {
       public:
         using VectorType      = typename PressureMultigrid<dim>::VectorType;
@@ -258,18 +234,6 @@ namespace cellfront
                    VectorType        &solution,
                    const double       tolerance,
                    const unsigned int max_iterations) const override;
-
-        unsigned int
-        n_levels() const override
-        {
-          return triangulations.size();
-        }
-
-        unsigned int
-        n_coarse_dofs() const override
-        {
-          return dof_handler(0).n_dofs();
-        }
 
       private:
         const DoFHandler<dim> &
@@ -414,8 +378,8 @@ namespace cellfront
       void
       DegreeHierarchy<dim, degree>::assemble_coarse_matrix()
       {
-        // The coarsest mesh is the channel's coarse mesh: small enough to
-        // assemble with FEValues.
+        // The coarsest mesh is the channel's coarse mesh: its matrix is
+        // small.
         const DoFHandler<dim> &coarse = dof_handler(0);
         IndexSet               relevant;
         DoFTools::extract_locally_relevant_dofs(coarse, relevant);
@@ -432,39 +396,8 @@ namespace cellfront
                                           communicator));
         sp.compress();
         coarse_matrix.reinit(sp);
-
-        const QGauss<dim>                    quadrature(degree + 1);
-        FEValues<dim>                        fe_values(mapping,
-                                fe,
-                                quadrature,
-                                update_gradients | update_JxW_values);
-        const unsigned int                   n = fe.n_dofs_per_cell();
-        FullMatrix<double>                   cell_matrix(n, n);
-        std::vector<types::global_dof_index> indices(n);
-        for (const auto &cell : coarse.active_cell_iterators())
-          if (cell->is_locally_owned())
-            {
-              fe_values.reinit(cell);
-              cell_matrix = 0;
-              for (unsigned int q = 0; q < quadrature.size(); ++q)
-                for (unsigned int i = 0; i < n; ++i)
-                  for (unsigned int j = 0; j < n; ++j)
-                    cell_matrix(i, j) += fe_values.shape_grad(i, q)
-                                         * fe_values.shape_grad(j, q)
-                                         * fe_values.JxW(q);
-              cell->get_dof_indices(indices);
-              constraints[0].distribute_local_to_global(cell_matrix,
-                                                        indices,
-                                                        coarse_matrix);
-            }
-        coarse_matrix.compress(VectorOperation::add);
-
-        TrilinosWrappers::PreconditionAMG::AdditionalData amg;
-        amg.elliptic              = true;
-        amg.higher_order_elements = degree > 1;
-        amg.smoother_sweeps       = 2;
-        amg.aggregation_threshold = 0.02;
-        coarse_amg.initialize(coarse_matrix, amg);
+        operators[0].compute_matrix(constraints[0], coarse_matrix);
+        coarse_amg.initialize(coarse_matrix, pressure_amg_data(degree));
       }
 
 
@@ -538,73 +471,36 @@ namespace cellfront
 
 
     template <int dim>
-    PressureMultigrid<dim>::PressureMultigrid() = default;
-
-    template <int dim>
-    PressureMultigrid<dim>::~PressureMultigrid() = default;
-
-
-
-    template <int dim>
-    void
-    PressureMultigrid<dim>::reinit(const FlowDoFs<dim> &dofs,
+    std::unique_ptr<PressureMultigrid<dim>>
+    PressureMultigrid<dim>::create(const FlowDoFs<dim> &dofs,
                                    const bool           with_mass,
                                    const unsigned int   smoother_degree)
     {
-      hierarchy.reset();
+      std::unique_ptr<PressureMultigrid<dim>> result;
       dispatch_degree<2, 4>(
         dofs.fe_velocity.degree,
         [&](const auto velocity_degree) {
-          hierarchy = std::make_unique<
+          result = std::make_unique<
             DegreeHierarchy<dim, decltype(velocity_degree)::value - 1>>(
             dofs,
             with_mass,
             smoother_degree);
         },
         "flow solver/pressure preconditioner = matrix-free multigrid");
+      return result;
     }
 
 
 
-    template <int dim>
-    unsigned int
-    PressureMultigrid<dim>::solve_laplace(
-      const VectorType  &rhs,
-      VectorType        &solution,
-      const double       tolerance,
-      const unsigned int max_iterations) const
+    TrilinosWrappers::PreconditionAMG::AdditionalData
+    pressure_amg_data(const unsigned int degree)
     {
-      return hierarchy->solve_laplace(rhs, solution, tolerance, max_iterations);
-    }
-
-
-
-    template <int dim>
-    unsigned int
-    PressureMultigrid<dim>::solve_mass(const VectorType  &rhs,
-                                       VectorType        &solution,
-                                       const double       tolerance,
-                                       const unsigned int max_iterations) const
-    {
-      return hierarchy->solve_mass(rhs, solution, tolerance, max_iterations);
-    }
-
-
-
-    template <int dim>
-    unsigned int
-    PressureMultigrid<dim>::n_levels() const
-    {
-      return hierarchy ? hierarchy->n_levels() : 0;
-    }
-
-
-
-    template <int dim>
-    unsigned int
-    PressureMultigrid<dim>::n_coarse_dofs() const
-    {
-      return hierarchy ? hierarchy->n_coarse_dofs() : 0;
+      TrilinosWrappers::PreconditionAMG::AdditionalData amg;
+      amg.elliptic              = true;
+      amg.higher_order_elements = degree > 1;
+      amg.smoother_sweeps       = 2;
+      amg.aggregation_threshold = 0.02;
+      return amg;
     }
 
     template class PressureMultigrid<2>;

@@ -48,15 +48,13 @@ namespace cellfront
     PressureProjection<dim>::reinit()
     {
       const bool rotational = parameters.rotational;
-      matrix_free
-        = parameters.pressure_preconditioner == "matrix-free multigrid";
-      if (matrix_free)
+      // The last mesh's levels go first (they hold copies of its meshes).
+      multigrid.reset();
+      if (parameters.pressure_preconditioner == "matrix-free multigrid")
         {
-          laplace_preconditioner.clear();
-          mass_preconditioner.clear();
-          laplace_matrix.clear();
-          mass_matrix.clear();
-          multigrid.reinit(dofs, rotational, pressure_smoother_degree);
+          multigrid = PressureMultigrid<dim>::create(dofs,
+                                                     rotational,
+                                                     pressure_smoother_degree);
           return;
         }
       {
@@ -107,11 +105,7 @@ namespace cellfront
           }
       laplace_matrix.compress(VectorOperation::add);
 
-      TrilinosWrappers::PreconditionAMG::AdditionalData amg;
-      amg.elliptic              = true;
-      amg.higher_order_elements = dofs.fe_pressure.degree > 1;
-      amg.smoother_sweeps       = 2;
-      amg.aggregation_threshold = 0.02;
+      const auto amg = pressure_amg_data(dofs.fe_pressure.degree);
       laplace_preconditioner.initialize(laplace_matrix, amg);
 
       if (rotational)
@@ -143,16 +137,15 @@ namespace cellfront
                                                         nullptr);
       {
         TimerOutput::Scope scope(timer, "solve pressure");
-        last_iterations
-          = matrix_free ?
-              multigrid.solve_laplace(increment_rhs,
-                                      phi,
-                                      absolute_tolerance(increment_rhs),
-                                      parameters.linear_solver_max_iterations) :
-              solve_cg(laplace_matrix,
-                       laplace_preconditioner,
-                       increment_rhs,
-                       phi);
+        last_iterations = multigrid ? multigrid->solve_laplace(
+                            increment_rhs,
+                            phi,
+                            absolute_tolerance(increment_rhs),
+                            parameters.linear_solver_max_iterations) :
+                                      solve_cg(laplace_matrix,
+                                               laplace_preconditioner,
+                                               increment_rhs,
+                                               phi);
         dofs.increment_constraints.distribute(phi);
         if (dofs.boundary_conditions.pressure_has_null_space())
           {
@@ -172,11 +165,11 @@ namespace cellfront
           // p -= Pi(mu div u^{n+1}), the L2 projection onto the pressure space.
           TimerOutput::Scope scope(timer, "rotational correction");
           VectorType         correction;
-          if (matrix_free)
-            multigrid.solve_mass(rotational_rhs,
-                                 correction,
-                                 absolute_tolerance(rotational_rhs),
-                                 parameters.linear_solver_max_iterations);
+          if (multigrid)
+            multigrid->solve_mass(rotational_rhs,
+                                  correction,
+                                  absolute_tolerance(rotational_rhs),
+                                  parameters.linear_solver_max_iterations);
           else
             solve_cg(mass_matrix,
                      mass_preconditioner,

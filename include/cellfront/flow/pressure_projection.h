@@ -10,6 +10,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 
 #include <functional>
+#include <memory>
 
 namespace cellfront
 {
@@ -110,10 +111,9 @@ namespace cellfront
       dealii::TrilinosWrappers::PreconditionAMG laplace_preconditioner;
       dealii::TrilinosWrappers::PreconditionAMG mass_preconditioner;
       /// 'matrix-free multigrid': the operators and preconditioners, in
-      /// place of the four above.
-      PressureMultigrid<dim> multigrid;
-      bool                   matrix_free     = false;
-      unsigned int           last_iterations = 0;
+      /// place of the four above (nullptr with 'AMG').
+      std::unique_ptr<PressureMultigrid<dim>> multigrid;
+      unsigned int                            last_iterations = 0;
     };
   } // namespace flow
 } // namespace cellfront
