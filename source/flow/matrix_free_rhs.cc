@@ -1,6 +1,7 @@
 #include <cellfront/flow/degree_dispatch.h>
 #include <cellfront/flow/flow_dofs.h>
 #include <cellfront/flow/matrix_free_rhs.h>
+#include <cellfront/flow/owned_values.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -35,18 +36,10 @@ namespace cellfront
       void
       assign_owned(const TrilinosWrappers::MPI::Vector &src,
                    const IndexSet                      &owned,
-                   const MPI_Comm                       communicator,
                    Vector                              &dst)
       {
         AssertDimension(dst.locally_owned_size(), owned.n_elements());
-        if (src.has_ghost_elements())
-          {
-            TrilinosWrappers::MPI::Vector owned_values(owned, communicator);
-            owned_values = src;
-            std::copy(owned_values.begin(), owned_values.end(), dst.begin());
-          }
-        else
-          std::copy(src.begin(), src.end(), dst.begin());
+        copy_owned_values(src, owned, dst.begin());
       }
     } // namespace
 
@@ -148,8 +141,8 @@ namespace cellfront
       // alpha1 u^n + alpha2 u^{n-1} (over dt in the kernel), u* (u^n on the
       // first step) and p# (p^n on the first step), as MomentumScratch
       // combines them at the points.
-      assign_owned(history.velocity_n, dofs.velocity_owned, comm, result);
-      assign_owned(history.velocity_nm1, dofs.velocity_owned, comm, dirichlet);
+      assign_owned(history.velocity_n, dofs.velocity_owned, result);
+      assign_owned(history.velocity_nm1, dofs.velocity_owned, dirichlet);
       history_term.equ(c.alpha1, result);
       history_term.add(c.alpha2, dirichlet);
       if (c.first_step)
@@ -159,21 +152,16 @@ namespace cellfront
           extrapolated.equ(c.extrapolation_n, result);
           extrapolated.add(c.extrapolation_nm1, dirichlet);
         }
-      assign_owned(history.pressure_n,
-                   dofs.pressure_owned,
-                   comm,
-                   pressure_predictor);
+      assign_owned(history.pressure_n, dofs.pressure_owned, pressure_predictor);
       if (!c.first_step)
         {
           size_for(matrix_free, 1, increment_result);
           assign_owned(history.increment_n,
                        dofs.pressure_owned,
-                       comm,
                        increment_result);
           pressure_predictor.add(c.predictor_n, increment_result);
           assign_owned(history.increment_nm1,
                        dofs.pressure_owned,
-                       comm,
                        increment_result);
           pressure_predictor.add(c.predictor_nm1, increment_result);
         }
@@ -278,7 +266,7 @@ namespace cellfront
       size_for(matrix_free, 0, velocity);
       size_for(matrix_free, 1, increment_result);
       size_for(matrix_free, 2, rotational_result);
-      assign_owned(u, dofs.velocity_owned, dofs.mpi_communicator, velocity);
+      assign_owned(u, dofs.velocity_owned, velocity);
       velocity.update_ghost_values();
       increment_result      = 0.;
       rotational_result     = 0.;

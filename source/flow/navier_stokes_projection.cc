@@ -2,6 +2,7 @@
 #include <cellfront/flow/flow_parameters.h>
 #include <cellfront/flow/material_model.h>
 #include <cellfront/flow/navier_stokes_projection.h>
+#include <cellfront/flow/owned_values.h>
 
 #include <deal.II/base/quadrature_lib.h>
 
@@ -222,12 +223,14 @@ namespace cellfront
           ++n_momentum_assemblies;
         }
 
-      VectorType u_new(dofs.velocity_owned, dofs.mpi_communicator);
-      u_new = history.velocity_n;
+      // Owned copies of the ghosted history (copy_owned_values(): an
+      // assignment would build an Epetra_Import every step).
+      VectorType u_new(momentum_rhs);
+      assign_owned_values(history.velocity_n, dofs.velocity_owned, u_new);
       if (!first_step)
         {
-          VectorType u_old(dofs.velocity_owned, dofs.mpi_communicator);
-          u_old = history.velocity_nm1;
+          VectorType u_old(momentum_rhs);
+          assign_owned_values(history.velocity_nm1, dofs.velocity_owned, u_old);
           u_new.sadd(c.extrapolation_n, c.extrapolation_nm1, u_old);
         }
       if (matrix_free)
@@ -280,8 +283,8 @@ namespace cellfront
 
       // Diagnostics of the step, then rotate the history.
       {
-        VectorType change(dofs.velocity_owned, dofs.mpi_communicator);
-        change = history.velocity_n;
+        VectorType change(u_new);
+        assign_owned_values(history.velocity_n, dofs.velocity_owned, change);
         change.sadd(-1., 1., u_new);
         const double norm    = u_new.l2_norm();
         last_relative_change = norm > 0 ? change.l2_norm() / (dt * norm) : 0.;

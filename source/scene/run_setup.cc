@@ -23,8 +23,10 @@ namespace cellfront
       , flow_series(output_files::flow_series(s.control.output_name,
                                               cycle,
                                               s.study.n_cycles))
-      , timer(s.mpi_communicator,
-              s.verbose_out,
+      // No communicator: a communicator's TimerOutput sets a barrier at
+      // every section's start and stop, which serializes the ranks' phases.
+      // print_wall_time_statistics() reduces the per-rank times at the end.
+      , timer(s.verbose_out,
               s.control.quiet() ? TimerOutput::never : TimerOutput::summary,
               TimerOutput::wall_times)
       , wall_clock(s.mpi_communicator, true)

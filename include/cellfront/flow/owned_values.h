@@ -1,0 +1,64 @@
+// The locally owned values of a Trilinos vector, read without building a
+// vector of the owned dofs and an Epetra_Import to it.
+
+#ifndef cellfront_flow_owned_values_h
+#define cellfront_flow_owned_values_h
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/index_set.h>
+
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <algorithm>
+
+namespace cellfront
+{
+  namespace flow
+  {
+    /// Copies the values of the locally owned dofs `owned` of src (with
+    /// ghosts or without) to dst, in the order of `owned`. A ghosted
+    /// vector's map lists the relevant dofs sorted, so a contiguous owned
+    /// range is one contiguous run of its local values. Assigning a ghosted
+    /// vector to an owned one instead builds an Epetra_Import, which
+    /// communicates, every time.
+    template <typename Iterator>
+    void
+    copy_owned_values(const dealii::TrilinosWrappers::MPI::Vector &src,
+                      const dealii::IndexSet                      &owned,
+                      Iterator                                     dst)
+    {
+      using GlobalIndex   = dealii::TrilinosWrappers::types::int_type;
+      const std::size_t n = owned.n_elements();
+      if (n == 0)
+        return;
+      const Epetra_BlockMap &map = src.trilinos_vector().Map();
+      const int              first
+        = map.LID(static_cast<GlobalIndex>(owned.nth_index_in_set(0)));
+      AssertThrow(
+        owned.is_contiguous() && first >= 0
+          && static_cast<std::size_t>(first) + n
+               <= static_cast<std::size_t>(map.NumMyElements())
+          && map.GID(first + static_cast<int>(n) - 1)
+               == static_cast<GlobalIndex>(owned.nth_index_in_set(n - 1)),
+        dealii::ExcMessage("copy_owned_values(): the owned dofs are not one "
+                           "contiguous run of the vector's local values."));
+      const double *values = src.trilinos_vector()[0] + first;
+      std::copy(values, values + n, dst);
+    }
+
+
+
+    /// dst (owned dofs only) = the owned values of src.
+    inline void
+    assign_owned_values(const dealii::TrilinosWrappers::MPI::Vector &src,
+                        const dealii::IndexSet                      &owned,
+                        dealii::TrilinosWrappers::MPI::Vector       &dst)
+    {
+      Assert(!dst.has_ghost_elements(), dealii::ExcInternalError());
+      AssertDimension(dst.locally_owned_size(), owned.n_elements());
+      copy_owned_values(src, owned, dst.begin());
+    }
+  } // namespace flow
+} // namespace cellfront
+
+#endif
