@@ -246,10 +246,9 @@ namespace cellfront
                              + " (time " + std::to_string(new_time)
                              + ", solver units)."));
 
-      VectorType u_new_ghosted(dofs.velocity_owned,
-                               dofs.velocity_relevant,
-                               dofs.mpi_communicator);
-      u_new_ghosted = u_new;
+      // The history's layout (its map shared) and a kept import.
+      VectorType u_new_ghosted(history.velocity_n);
+      velocity_import.copy(u_new, u_new_ghosted);
 
       VectorType phi, p_new;
       if (matrix_free)

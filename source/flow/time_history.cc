@@ -115,15 +115,15 @@ namespace cellfront
                       const double            dt,
                       const StepCoefficients &c)
     {
-      velocity_nm1        = velocity_n;
-      velocity_n          = velocity;
-      increment_nm1       = increment_n;
-      increment_n         = increment;
+      velocity_nm1  = velocity_n;
+      velocity_n    = velocity;
+      increment_nm1 = increment_n;
+      pressure_import.copy(increment, increment_n);
       increment_nm1_scale = increment_n_scale;
       // The first step's increment is scaled as a BDF2 step's: see
       // coefficients().
       increment_n_scale = dt / (c.first_step ? 1.5 : c.alpha0);
-      pressure_n        = pressure;
+      pressure_import.copy(pressure, pressure_n);
       time += dt;
       previous_dt = dt;
       ++step_number;

@@ -7,6 +7,7 @@
 #include <cellfront/flow/momentum_assembler.h>
 #include <cellfront/flow/momentum_matrix.h>
 #include <cellfront/flow/momentum_solver.h>
+#include <cellfront/flow/owned_values.h>
 #include <cellfront/flow/pressure_projection.h>
 #include <cellfront/flow/time_history.h>
 
@@ -302,6 +303,8 @@ namespace cellfront
       /// The right-hand sides on the matrix-free path.
       MatrixFreeRhs<dim> matrix_free_rhs;
       VectorType         momentum_rhs;
+      /// The new velocity into the history's ghosted layout.
+      CachedImport velocity_import;
 
       /// Counts setup_dofs() calls and mesh changes, to refuse stale States.
       unsigned int                       mesh_version = 0;

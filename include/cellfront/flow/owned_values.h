@@ -1,5 +1,5 @@
-// The locally owned values of a Trilinos vector, read without building a
-// vector of the owned dofs and an Epetra_Import to it.
+// Copies between Trilinos vectors of the same dofs with other layouts (owned
+// and ghosted) without building an Epetra_Import each time.
 
 #ifndef cellfront_flow_owned_values_h
 #define cellfront_flow_owned_values_h
@@ -10,6 +10,9 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <algorithm>
+#include <memory>
+
+#include <Epetra_Import.h>
 
 namespace cellfront
 {
@@ -58,6 +61,49 @@ namespace cellfront
       AssertDimension(dst.locally_owned_size(), owned.n_elements());
       copy_owned_values(src, owned, dst.begin());
     }
+
+
+
+    /// dst = src for vectors of the same dofs in other layouts (owned to
+    /// ghosted), with one Epetra_Import kept while the two layouts stay:
+    /// TrilinosWrappers' assignment builds one (its remote ids found by
+    /// communication, its lookups hashed) at every call. The layouts are
+    /// compared by Epetra's SameAs(), immediate for maps that share their
+    /// data (copies of one vector).
+    class CachedImport
+    {
+    public:
+      void
+      copy(const dealii::TrilinosWrappers::MPI::Vector &src,
+           dealii::TrilinosWrappers::MPI::Vector       &dst)
+      {
+        const Epetra_BlockMap &source = src.trilinos_vector().Map();
+        const Epetra_BlockMap &target = dst.trilinos_vector().Map();
+        if (source.SameAs(target))
+          {
+            dst = src;
+            return;
+          }
+        if (!import || !import->SourceMap().SameAs(source)
+            || !import->TargetMap().SameAs(target))
+          import = std::make_shared<const Epetra_Import>(target, source);
+        const int error = dst.trilinos_vector().Import(src.trilinos_vector(),
+                                                       *import,
+                                                       Insert);
+        AssertThrow(error == 0, dealii::ExcTrilinosError(error));
+      }
+
+      /// Drops the import (the dofs changed).
+      void
+      clear()
+      {
+        import.reset();
+      }
+
+    private:
+      /// Shared by copies (a saved state): an import is not changed.
+      std::shared_ptr<const Epetra_Import> import;
+    };
   } // namespace flow
 } // namespace cellfront
 

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cellfront/flow/owned_values.h>
+
 #include <deal.II/base/index_set.h>
 
 #include <deal.II/lac/trilinos_vector.h>
@@ -98,6 +100,10 @@ namespace cellfront
       /// Step scales dt_k / alpha0_k of the steps that made increment_n and
       /// increment_nm1 (see coefficients()).
       double increment_n_scale = 0., increment_nm1_scale = 0.;
+
+    private:
+      /// The owned increment and pressure into the ghosted history.
+      CachedImport pressure_import;
     };
   } // namespace flow
 } // namespace cellfront
