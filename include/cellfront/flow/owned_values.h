@@ -86,23 +86,27 @@ namespace cellfront
           }
         if (!import || !import->SourceMap().SameAs(source)
             || !import->TargetMap().SameAs(target))
-          import = std::make_shared<const Epetra_Import>(target, source);
+          {
+            import = std::make_shared<const Epetra_Import>(target, source);
+            ++builds;
+          }
         const int error = dst.trilinos_vector().Import(src.trilinos_vector(),
                                                        *import,
                                                        Insert);
         AssertThrow(error == 0, dealii::ExcTrilinosError(error));
       }
 
-      /// Drops the import (the dofs changed).
-      void
-      clear()
+      /// How many imports copy() has built.
+      unsigned int
+      n_builds() const
       {
-        import.reset();
+        return builds;
       }
 
     private:
       /// Shared by copies (a saved state): an import is not changed.
       std::shared_ptr<const Epetra_Import> import;
+      unsigned int                         builds = 0;
     };
   } // namespace flow
 } // namespace cellfront
