@@ -75,7 +75,7 @@ namespace
     // Ghosted -> owned, against the assignment.
     TrilinosVector by_assignment(owned, comm), by_copy(owned, comm);
     by_assignment = ghosted;
-    cellfront::flow::assign_owned_values(ghosted, owned, by_copy);
+    cellfront::flow::copy_owned_values(ghosted, by_copy);
     std::cout << "owned values of the ghosted vector, largest difference: "
               << largest_difference(by_assignment, by_copy, owned) << std::endl;
     check("owned values copied from the ghosted vector are its values",
@@ -83,11 +83,11 @@ namespace
 
     // Into a deal.II vector, from an owned and a ghosted Trilinos vector.
     LinearAlgebra::distributed::Vector<double> plain(owned, comm);
-    cellfront::flow::copy_owned_values(source, owned, plain.begin());
+    cellfront::flow::copy_owned_values(source, plain);
     double d = 0.;
     for (const auto i : owned)
       d = std::max(d, std::abs(plain(i) - source(i)));
-    cellfront::flow::copy_owned_values(ghosted, owned, plain.begin());
+    cellfront::flow::copy_owned_values(ghosted, plain);
     for (const auto i : owned)
       d = std::max(d, std::abs(plain(i) - source(i)));
     d = Utilities::MPI::max(d, comm);

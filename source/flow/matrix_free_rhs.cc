@@ -29,18 +29,6 @@ namespace cellfront
           matrix_free.initialize_dof_vector(v, index);
         v.zero_out_ghost_values();
       }
-
-      /// The locally owned values of a Trilinos vector (with ghosts or
-      /// without) into the owned part of dst, in the same order.
-      template <typename Vector>
-      void
-      assign_owned(const TrilinosWrappers::MPI::Vector &src,
-                   const IndexSet                      &owned,
-                   Vector                              &dst)
-      {
-        AssertDimension(dst.locally_owned_size(), owned.n_elements());
-        copy_owned_values(src, owned, dst.begin());
-      }
     } // namespace
 
 
@@ -141,8 +129,8 @@ namespace cellfront
       // alpha1 u^n + alpha2 u^{n-1} (over dt in the kernel), u* (u^n on the
       // first step) and p# (p^n on the first step), as MomentumScratch
       // combines them at the points.
-      assign_owned(history.velocity_n, dofs.velocity_owned, result);
-      assign_owned(history.velocity_nm1, dofs.velocity_owned, dirichlet);
+      copy_owned_values(history.velocity_n, result);
+      copy_owned_values(history.velocity_nm1, dirichlet);
       history_term.equ(c.alpha1, result);
       history_term.add(c.alpha2, dirichlet);
       if (c.first_step)
@@ -152,17 +140,13 @@ namespace cellfront
           extrapolated.equ(c.extrapolation_n, result);
           extrapolated.add(c.extrapolation_nm1, dirichlet);
         }
-      assign_owned(history.pressure_n, dofs.pressure_owned, pressure_predictor);
+      copy_owned_values(history.pressure_n, pressure_predictor);
       if (!c.first_step)
         {
           size_for(matrix_free, 1, increment_result);
-          assign_owned(history.increment_n,
-                       dofs.pressure_owned,
-                       increment_result);
+          copy_owned_values(history.increment_n, increment_result);
           pressure_predictor.add(c.predictor_n, increment_result);
-          assign_owned(history.increment_nm1,
-                       dofs.pressure_owned,
-                       increment_result);
+          copy_owned_values(history.increment_nm1, increment_result);
           pressure_predictor.add(c.predictor_nm1, increment_result);
         }
       history_term.update_ghost_values();
@@ -266,7 +250,7 @@ namespace cellfront
       size_for(matrix_free, 0, velocity);
       size_for(matrix_free, 1, increment_result);
       size_for(matrix_free, 2, rotational_result);
-      assign_owned(u, dofs.velocity_owned, velocity);
+      copy_owned_values(u, velocity);
       velocity.update_ghost_values();
       increment_result      = 0.;
       rotational_result     = 0.;

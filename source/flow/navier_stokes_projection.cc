@@ -225,12 +225,13 @@ namespace cellfront
 
       // Owned copies of the ghosted history (copy_owned_values(): an
       // assignment would build an Epetra_Import every step).
-      VectorType u_new(momentum_rhs);
-      assign_owned_values(history.velocity_n, dofs.velocity_owned, u_new);
+      VectorType u_n(momentum_rhs);
+      copy_owned_values(history.velocity_n, u_n);
+      VectorType u_new(u_n);
       if (!first_step)
         {
           VectorType u_old(momentum_rhs);
-          assign_owned_values(history.velocity_nm1, dofs.velocity_owned, u_old);
+          copy_owned_values(history.velocity_nm1, u_old);
           u_new.sadd(c.extrapolation_n, c.extrapolation_nm1, u_old);
         }
       if (matrix_free)
@@ -283,8 +284,7 @@ namespace cellfront
       // Diagnostics of the step, then rotate the history.
       {
         VectorType change(u_new);
-        assign_owned_values(history.velocity_n, dofs.velocity_owned, change);
-        change.sadd(-1., 1., u_new);
+        change -= u_n;
         const double norm    = u_new.l2_norm();
         last_relative_change = norm > 0 ? change.l2_norm() / (dt * norm) : 0.;
         last_cfl             = u_new.linfty_norm() * dt / dofs.h_min;

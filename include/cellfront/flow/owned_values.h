@@ -18,20 +18,22 @@ namespace cellfront
 {
   namespace flow
   {
-    /// Copies the values of the locally owned dofs `owned` of src (with
-    /// ghosts or without) to dst, in the order of `owned`. A ghosted
-    /// vector's map lists the relevant dofs sorted, so a contiguous owned
-    /// range is one contiguous run of its local values. Assigning a ghosted
-    /// vector to an owned one instead builds an Epetra_Import, which
-    /// communicates, every time.
-    template <typename Iterator>
+    /// dst = the values of src (with ghosts or without) at dst's locally
+    /// owned dofs, for a dst that stores only those (a Trilinos vector
+    /// without ghosts, or a deal.II vector's owned part). A ghosted vector's
+    /// map lists the relevant dofs sorted, so a contiguous owned range is
+    /// one contiguous run of its local values. Assigning a ghosted vector to
+    /// an owned one instead builds an Epetra_Import, which communicates,
+    /// every time.
+    template <typename OwnedVector>
     void
     copy_owned_values(const dealii::TrilinosWrappers::MPI::Vector &src,
-                      const dealii::IndexSet                      &owned,
-                      Iterator                                     dst)
+                      OwnedVector                                 &dst)
     {
-      using GlobalIndex   = dealii::TrilinosWrappers::types::int_type;
-      const std::size_t n = owned.n_elements();
+      using GlobalIndex            = dealii::TrilinosWrappers::types::int_type;
+      const dealii::IndexSet owned = dst.locally_owned_elements();
+      const std::size_t      n     = owned.n_elements();
+      AssertDimension(dst.locally_owned_size(), n);
       if (n == 0)
         return;
       const Epetra_BlockMap &map = src.trilinos_vector().Map();
@@ -46,20 +48,7 @@ namespace cellfront
         dealii::ExcMessage("copy_owned_values(): the owned dofs are not one "
                            "contiguous run of the vector's local values."));
       const double *values = src.trilinos_vector()[0] + first;
-      std::copy(values, values + n, dst);
-    }
-
-
-
-    /// dst (owned dofs only) = the owned values of src.
-    inline void
-    assign_owned_values(const dealii::TrilinosWrappers::MPI::Vector &src,
-                        const dealii::IndexSet                      &owned,
-                        dealii::TrilinosWrappers::MPI::Vector       &dst)
-    {
-      Assert(!dst.has_ghost_elements(), dealii::ExcInternalError());
-      AssertDimension(dst.locally_owned_size(), owned.n_elements());
-      copy_owned_values(src, owned, dst.begin());
+      std::copy(values, values + n, dst.begin());
     }
 
 
