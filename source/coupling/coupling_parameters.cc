@@ -77,33 +77,35 @@ namespace cellfront
       add_parameter(
         "membrane force",
         membrane_force_name,
-        "explicit (the only choice in 3D): the membrane's elastic forces at "
-        "X^n are spread, stable "
+        "explicit: the membrane's elastic forces at X^n are spread, stable "
         "up to dt = c mu h / max dT/deps ('simulation control/membrane "
         "stability constant'). semi-implicit: the elastic forces linearized "
         "about the markers' displacement in the step, (I / (dt m) + K) dX = "
-        "F, F* = F - K dX, with K the membrane's stiffness and m = l_ref / "
-        "(c_m mu h) a marker's local mobility (doc/numerics.md, "
-        "'Semi-implicit membrane force'): the stiff modes are damped like "
-        "backward Euler, the slow ones keep the explicit force; the bonds "
-        "stay explicit. With 'time step = auto' the membrane's limit is then "
-        "'simulation control/semi-implicit membrane stability constant'.",
+        "F, F* = F - K dX, with K the membrane's stiffness (2D: its "
+        "segments'; 3D: its triangles') and m a marker's local mobility "
+        "(doc/numerics.md, 'Semi-implicit membrane force'): the stiff modes "
+        "are damped like backward Euler, the slow ones keep the explicit "
+        "force; the bonds and the 3D bending stay explicit. With 'time step "
+        "= auto' the membrane's limit is then 'simulation "
+        "control/semi-implicit membrane stability constant'.",
         this->prm,
         Patterns::Selection("explicit|semi-implicit"));
       add_parameter("semi-implicit mobility constant",
                     mobility_constant,
-                    "c_m in the marker mobility m = l_ref / (c_m mu h) of "
-                    "'membrane force = semi-implicit' (l_ref: mean reference "
-                    "segment length, mu: mean viscosity of the fluids on both "
-                    "sides, h: finest cell). Smaller values damp more "
-                    "strongly; the force stays stable while m is at least "
-                    "half the fluid's true mobility of the stiffest mode.",
+                    "c_m in the marker mobility of 'membrane force = "
+                    "semi-implicit': 2D m = l_ref / (c_m mu h), 3D m = 1 / "
+                    "(c_m mu h) (l_ref: mean reference segment length, mu: "
+                    "mean viscosity of the fluids on both sides, h: finest "
+                    "cell). Smaller values damp more strongly; the force "
+                    "stays stable while m is at least half the fluid's true "
+                    "mobility of the stiffest mode.",
                     this->prm,
                     Patterns::Double(0.01, 1000));
       add_parameter(
         "semi-implicit bonds",
         semi_implicit_bonds,
-        "With 'membrane force = semi-implicit': the bonds' stiffness enters "
+        "2D, with 'membrane force = semi-implicit': the bonds' stiffness "
+        "enters "
         "K too (with the membrane's mobility). Stable at larger steps, but "
         "the mobility of a bond beside the no-slip wall is smaller than the "
         "membrane's, and the clusters then lag behind their load: t_c moves "

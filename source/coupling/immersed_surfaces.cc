@@ -1,5 +1,7 @@
 #include <cellfront/adhesion/cell_adhesion.h>
 #include <cellfront/coupling/immersed_surfaces.h>
+#include <cellfront/front/semi_implicit_membrane.h>
+#include <cellfront/front/surface_stiffness.h>
 
 #include <deal.II/base/array_view.h>
 #include <deal.II/base/exceptions.h>
@@ -15,11 +17,13 @@ namespace cellfront
   {
     using namespace dealii;
 
-    ImmersedSurfaces::ImmersedSurfaces(std::vector<front::SurfaceCell> cells,
-                                       const CouplingParameters &parameters,
-                                       const DoFHandler<3>      &velocity_dofs,
-                                       const unsigned int        degree,
-                                       const double              finest_cell)
+    ImmersedSurfaces::ImmersedSurfaces(
+      std::vector<front::SurfaceCell> cells,
+      const CouplingParameters       &parameters,
+      const DoFHandler<3>            &velocity_dofs,
+      const unsigned int              degree,
+      const double                    finest_cell,
+      const std::pair<double, double> viscosities)
       : cell_list(std::move(cells))
       , parameters(parameters)
       , communicator(velocity_dofs.get_communicator())
@@ -35,12 +39,9 @@ namespace cellfront
           parameters.kernel_width_factor * finest_cell / degree,
           parameters.quadrature_points,
           delta_kernel))
-    {
-      AssertThrow(parameters.membrane_force
-                    == CouplingParameters::explicit_force,
-                  ExcMessage("front coupling/membrane force = semi-implicit "
-                             "is 2D only; in 3D it must be explicit."));
-    }
+      , finest_cell(finest_cell)
+      , viscosities(viscosities)
+    {}
 
 
 
@@ -61,7 +62,8 @@ namespace cellfront
     void
     ImmersedSurfaces::restore(const State &saved)
     {
-      cell_list = saved.cells;
+      cell_list          = saved.cells;
+      last_spread_forces = saved.last_spread_forces;
       force_cache.markers_moved();
     }
 
@@ -119,13 +121,80 @@ namespace cellfront
 
 
     void
+    ImmersedSurfaces::forces_for_step(const double dt)
+    {
+      AssertThrow(force_cache.at_markers(),
+                  ExcMessage("update_forces() was not called for these "
+                             "markers."));
+      step_forces_markers = force_cache.markers();
+      if (parameters.membrane_force == CouplingParameters::explicit_force)
+        return;
+      const std::vector<Tensor<1, 3>> &velocity_n = heun.start_velocity();
+      AssertDimension(velocity_n.size(), vertex_forces.size());
+      // Before the first step (and after a change of membranes) there is no
+      // last force: dX = dt U^n.
+      const bool have_last = last_spread_forces.size() == vertex_forces.size();
+      step_forces.resize(vertex_forces.size());
+      unsigned int first = 0;
+      const auto   add
+        = [&](const front::ElasticSurface &s, const double viscosity) {
+            const unsigned int n = s.membrane.n_vertices();
+            // A point force spread over the kernel moves its vertex by about
+            // F / (mu h): the mobility of the stiff modes is below that.
+            const double dt_m
+              = dt / (parameters.mobility_constant * viscosity * finest_cell);
+            front::SurfaceStiffness stiffness(s.membrane,
+                                              *s.reference,
+                                              *s.law,
+                                              share);
+            stiffness.sum_over_ranks(communicator);
+            std::vector<Tensor<1, 3>> rhs(n);
+            for (unsigned int i = 0; i < n; ++i)
+              rhs[i] = velocity_n[first + i] * (dt / dt_m)
+                       + (have_last ? vertex_forces[first + i]
+                                        - last_spread_forces[first + i] :
+                                      Tensor<1, 3>());
+            front::ImplicitSolveInfo        info;
+            const std::vector<Tensor<1, 3>> correction
+              = front::stiffness_times_shifted_solution<3>(
+                stiffness,
+                rhs,
+                std::vector<double>(n, dt_m),
+                info,
+                1e-10);
+            AssertThrow(info.converged,
+                        ExcMessage("the semi-implicit membrane force did not "
+                                   "converge in "
+                                   + std::to_string(info.iterations)
+                                   + " iterations."));
+            for (unsigned int i = 0; i < n; ++i)
+              step_forces[first + i] = vertex_forces[first + i] - correction[i];
+            first += n;
+          };
+      for (const auto &c : cell_list)
+        {
+          add(c, viscosities.first);
+          if (c.nucleus)
+            add(*c.nucleus, viscosities.second);
+        }
+    }
+
+
+
+    void
     ImmersedSurfaces::spread_forces(
       const AffineConstraints<double> &constraints,
       VectorType                      &rhs) const
     {
-      Assert(force_cache.at_markers(),
-             ExcMessage("update_forces() was not called for these markers."));
-      coupling->spread(vertex_forces, constraints, rhs);
+      Assert(step_forces_markers == static_cast<long>(force_cache.markers()),
+             ExcMessage("forces_for_step() was not called for these "
+                        "markers."));
+      coupling->spread(parameters.membrane_force
+                           == CouplingParameters::explicit_force ?
+                         vertex_forces :
+                         step_forces,
+                       constraints,
+                       rhs);
     }
 
 
@@ -136,6 +205,8 @@ namespace cellfront
     {
       set_all_markers(
         heun.move(*coupling, new_velocity, dt, "membrane vertex"));
+      if (parameters.membrane_force == CouplingParameters::semi_implicit_force)
+        last_spread_forces = step_forces;
       // Every surface, and its cell (for messages).
       std::vector<front::ElasticSurface *> surfaces;
       std::vector<unsigned int>            cell_of;

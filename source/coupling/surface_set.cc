@@ -14,6 +14,28 @@ namespace cellfront
   {
     using namespace dealii;
 
+    namespace
+    {
+      /// The viscosity that sets a membrane's response, for a cell membrane
+      /// and a nucleus (solver units). The stability constants were
+      /// measured with equal fluids (mu = mu0 = 1): a membrane in more
+      /// viscous fluid than outside damps more and keeps the outside
+      /// viscosity, a less viscous one takes the mean of the two, as in 2D.
+      /// A cell's membrane has plasma outside, a nucleus cytoplasm.
+      std::pair<double, double>
+      membrane_viscosities(const MembraneSetup<3> &setup)
+      {
+        const auto  &population = *setup.population;
+        const double mu0        = setup.reference_viscosity;
+        const double mu1        = population.cytoplasm_viscosity / mu0;
+        return {std::min(1., 0.5 * (1. + mu1)),
+                std::min(mu1,
+                         0.5 * (mu1 + population.nucleus_viscosity / mu0))};
+      }
+    } // namespace
+
+
+
     SurfaceSet::SurfaceSet(const MembraneSetup<3> &setup)
       : ImmersedMembraneSet(
         setup,
@@ -23,7 +45,8 @@ namespace cellfront
                                   *setup.coupling,
                                   *setup.velocity_dofs,
                                   setup.velocity_degree,
-                                  setup.finest_cell);
+                                  setup.finest_cell,
+                                  membrane_viscosities(setup));
         },
         [&setup]() {
           return diagnostics::SurfaceDiagnostics(
@@ -49,41 +72,45 @@ namespace cellfront
 
 
     void
+    SurfaceSet::prepare_forces(const double dt)
+    {
+      update_forces();
+      fronts.forces_for_step(dt);
+    }
+
+
+
+    void
     SurfaceSet::bound_time_step(const double         h,
                                 const TimeStepBound &bound) const
     {
       const SimulationControl &control = *setup.control;
-      // As in 2D, with the stiffest triangle's d tau / d lambda. The
-      // constants were measured with equal fluids (mu = mu0 = 1): a membrane
-      // in more viscous fluid than outside damps more and keeps the outside
-      // viscosity, a less viscous one takes the mean of the two, as in 2D. A
-      // cell's membrane has plasma outside, a nucleus cytoplasm.
-      const auto  &population = *setup.population;
-      const double mu0        = setup.reference_viscosity;
-      const double mu1        = population.cytoplasm_viscosity / mu0;
-      const double mu         = std::min(1., 0.5 * (1. + mu1));
-      const double mu_nucleus
-        = std::min(mu1, 0.5 * (mu1 + population.nucleus_viscosity / mu0));
+      // As in 2D, with the stiffest triangle's d tau / d lambda, and c from
+      // the stability measurements of the membrane force in use.
+      const auto [mu, mu_nucleus] = membrane_viscosities(setup);
+      const double c              = setup.coupling->membrane_force
+                           == CouplingParameters::semi_implicit_force ?
+                                      control.semi_implicit_membrane_stability :
+                                      control.membrane_stability;
       // Per membrane, in the order of for_each_surface() (each rank its
       // share of the triangles, reduced): the elastic bound and the
       // explicit bending bound dt <= c mu h l^2 / kappa, l the shortest edge
       // now (doc/detachment_3d.md, "Bending in 3D").
-      const auto   membranes      = fronts.membrane_bounds();
-      unsigned int next           = 0;
-      const auto   bound_membrane = [&](const front::ElasticSurface &s,
-                                      const double                 mu_s) {
-        const unsigned int i = next++;
-        if (membranes.stiffest[i] > 0)
-          bound(control.membrane_stability * mu_s * h / membranes.stiffest[i],
-                "membrane");
-        if (s.bending && control.bending_stability > 0)
-          {
-            const double l = membranes.shortest_edge[i];
-            bound(control.bending_stability * mu_s * h * l * l
-                    / s.bending->rigidity(),
-                  "bending");
-          }
-      };
+      const auto   membranes = fronts.membrane_bounds();
+      unsigned int next      = 0;
+      const auto   bound_membrane
+        = [&](const front::ElasticSurface &s, const double mu_s) {
+            const unsigned int i = next++;
+            if (membranes.stiffest[i] > 0)
+              bound(c * mu_s * h / membranes.stiffest[i], "membrane");
+            if (s.bending && control.bending_stability > 0)
+              {
+                const double l = membranes.shortest_edge[i];
+                bound(control.bending_stability * mu_s * h * l * l
+                        / s.bending->rigidity(),
+                      "bending");
+              }
+          };
       for (const auto &c : cells())
         {
           bound_membrane(c, mu);
@@ -293,10 +320,6 @@ namespace cellfront
       AssertThrow(!adhesion.enabled() || !coupling.semi_implicit_bonds,
                   ExcMessage("front coupling/semi-implicit bonds is 2D only; "
                              "with dimension = 3 it must be false."));
-      AssertThrow(coupling.membrane_force == CouplingParameters::explicit_force,
-                  ExcMessage("front coupling/membrane force = semi-implicit "
-                             "is 2D only; with dimension = 3 it must be "
-                             "explicit."));
     }
 
 

@@ -72,16 +72,6 @@ namespace cellfront
         }
       };
 
-      template <int dim>
-      double
-      dot(const std::vector<Tensor<1, dim>> &a,
-          const std::vector<Tensor<1, dim>> &b)
-      {
-        double s = 0;
-        for (unsigned int i = 0; i < a.size(); ++i)
-          s += a[i] * b[i];
-        return s;
-      }
     } // namespace
 
 
@@ -97,49 +87,14 @@ namespace cellfront
       ImplicitSolveInfo                   &info,
       const double                         tolerance)
     {
-      const unsigned int n = front.n_markers();
-      AssertDimension(dt_times_mobility.size(), n);
-      std::vector<double> shift(n);
-      for (unsigned int i = 0; i < n; ++i)
-        {
-          AssertThrow(dt_times_mobility[i] > 0,
-                      ExcMessage("the semi-implicit membrane force needs a "
-                                 "positive step and mobility."));
-          shift[i] = 1. / dt_times_mobility[i];
-        }
-      AssertDimension(rhs.size(), n);
-      const SegmentStiffness<dim> K(front, law, springs);
-
-      // CG on (diag(1 / (dt m_i)) + K) dX = b, from dX = 0.
-      std::vector<Tensor<1, dim>> dx(n), r = rhs, p = rhs, q(n);
-      double                      rr      = dot(r, r);
-      const double                stop_rr = tolerance * tolerance * rr;
-      info                                = ImplicitSolveInfo();
-      info.converged                      = rr == 0.;
-      // Exact arithmetic needs at most dim n iterations.
-      for (unsigned int it = 0; it < dim * n + 10 && !info.converged; ++it)
-        {
-          K.vmult(p, q);
-          for (unsigned int i = 0; i < n; ++i)
-            q[i] += shift[i] * p[i];
-          const double alpha = rr / dot(p, q);
-          for (unsigned int i = 0; i < n; ++i)
-            {
-              dx[i] += alpha * p[i];
-              r[i] -= alpha * q[i];
-            }
-          const double rr_new = dot(r, r);
-          info.iterations     = it + 1;
-          info.converged      = rr_new <= stop_rr;
-          const double beta   = rr_new / rr;
-          rr                  = rr_new;
-          for (unsigned int i = 0; i < n; ++i)
-            p[i] = r[i] + beta * p[i];
-        }
-
-      std::vector<Tensor<1, dim>> k_dx;
-      K.vmult(dx, k_dx);
-      return k_dx;
+      AssertDimension(dt_times_mobility.size(), front.n_markers());
+      AssertDimension(rhs.size(), front.n_markers());
+      return stiffness_times_shifted_solution<dim>(
+        SegmentStiffness<dim>(front, law, springs),
+        rhs,
+        dt_times_mobility,
+        info,
+        tolerance);
     }
 
 

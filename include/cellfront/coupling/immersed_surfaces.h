@@ -38,7 +38,8 @@ namespace cellfront
      * 'front coupling/maximum area change', then restores the volume if
      * 'conserve area' is on (front::TriangulatedSurface::restore_volume):
      * every membrane, a cell's and its nucleus's, keeps its own volume.
-     * The membrane force is explicit.
+     * The membrane force is explicit, or semi-implicit as in 2D
+     * (forces_for_step(); front::SurfaceStiffness).
      *
      * Parallel work is owner-computes: every rank stores every vertex (24
      * bytes each); the coupling (weights, interpolation, spreading) is done
@@ -56,12 +57,16 @@ namespace cellfront
       using VectorType = dealii::TrilinosWrappers::MPI::Vector;
 
       /// As ImmersedFronts: couple to the velocity space of degree
-      /// `degree`, the kernel width from the finest cells' edge.
+      /// `degree`, the kernel width from the finest cells' edge;
+      /// `viscosities`: the viscosity that sets the mobility of a cell
+      /// membrane's and of a nucleus's vertices (solver units), for the
+      /// semi-implicit membrane force.
       ImmersedSurfaces(std::vector<front::SurfaceCell> cells,
                        const CouplingParameters       &parameters,
                        const dealii::DoFHandler<3>    &velocity_dofs,
                        const unsigned int              degree,
-                       const double                    finest_cell);
+                       const double                    finest_cell,
+                       const std::pair<double, double> viscosities = {1., 1.});
 
       /// Stage "fronts": the coupling weights at X^n and u^n(X^n).
       void
@@ -73,6 +78,18 @@ namespace cellfront
       /// fluid.
       void
       update_forces(const adhesion::CellAdhesion<3> *adhesion = nullptr);
+
+      /// Stage "forces", for a flow step of size `dt`, after
+      /// update_forces() and begin_step(): the forces to spread. Explicit:
+      /// those of update_forces(). Semi-implicit: as
+      /// ImmersedFronts::forces_for_step(), F* = F - K dX with
+      ///   (I / (dt m) + K) dX = U^n / m + F + F_bonds - F_last,
+      /// K the membranes' elastic stiffness (front::SurfaceStiffness;
+      /// bending and bonds stay explicit) and m = 1 / (c_m mu h) a vertex's
+      /// mobility through the kernel ('semi-implicit mobility constant'
+      /// c_m; doc/numerics.md, "Semi-implicit membrane force").
+      void
+      forces_for_step(const double dt);
 
       /// Spread the forces onto a momentum right-hand side (not
       /// compressed).
@@ -123,12 +140,13 @@ namespace cellfront
       /// What a retried step goes back to.
       struct State
       {
-        std::vector<front::SurfaceCell> cells;
+        std::vector<front::SurfaceCell>   cells;
+        std::vector<dealii::Tensor<1, 3>> last_spread_forces;
       };
       State
       save() const
       {
-        return {cell_list};
+        return {cell_list, last_spread_forces};
       }
       void
       restore(const State &saved);
@@ -196,7 +214,7 @@ namespace cellfront
               s.membrane.set_positions(x);
             }
         });
-        ar(force_cache, largest_drift);
+        ar(force_cache, largest_drift, last_spread_forces);
       }
 
     private:
@@ -211,9 +229,17 @@ namespace cellfront
       std::shared_ptr<const DeltaKernel> delta_kernel;
       std::unique_ptr<DeltaCoupling<3>>  coupling;
 
+      double                    finest_cell;
+      std::pair<double, double> viscosities;
+
       HeunStep<3>                       heun;
       std::vector<dealii::Tensor<1, 3>> vertex_forces;
       std::vector<dealii::Tensor<1, 3>> bond_forces;
+      /// Semi-implicit only: the forces of forces_for_step(), those spread
+      /// in the last accepted step (F_last), and the markers' state they
+      /// belong to.
+      std::vector<dealii::Tensor<1, 3>> step_forces, last_spread_forces;
+      long                              step_forces_markers = -1;
       /// The state the forces belong to, and the work done so far.
       ForceCache<3> force_cache;
       double        largest_drift = 0.;

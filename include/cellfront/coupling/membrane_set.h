@@ -107,7 +107,7 @@ namespace cellfront
       void
       begin_step(const VectorType &velocity, Indicator<dim> *indicator);
       /// The forces the flow step of size dt spreads: membranes and bonds at
-      /// X^n (2D with 'semi-implicit': linearized for this dt).
+      /// X^n (with 'semi-implicit': linearized for this dt).
       virtual void
       prepare_forces(const double dt)
         = 0;

@@ -26,12 +26,10 @@ namespace cellfront
       unsigned long long
       n_markers() const override;
 
-      /// Explicit forces: those at X^n, whatever dt.
+      /// The forces at X^n, linearized for this dt with 'membrane force =
+      /// semi-implicit'.
       void
-      prepare_forces(const double) override
-      {
-        update_forces();
-      }
+      prepare_forces(const double dt) override;
       void
       bound_time_step(const double         h,
                       const TimeStepBound &bound) const override;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deal.II/base/exceptions.h>
 #include <deal.II/base/tensor.h>
 
 #include <vector>
@@ -30,6 +31,71 @@ namespace cellfront
       unsigned int iterations = 0;
       bool         converged  = false;
     };
+
+    /**
+     * K dX with (diag(1 / (dt m_i)) + K) dX = b solved by conjugate
+     * gradients from dX = 0 to `tolerance` relative to b, for any
+     * symmetric positive semidefinite `stiffness` with
+     * vmult(v, y): y = K v (2D segments, 3D triangles:
+     * front::SurfaceStiffness). The shared step of both dimensions'
+     * semi-implicit membrane force.
+     */
+    template <int dim, class Stiffness>
+    std::vector<dealii::Tensor<1, dim>>
+    stiffness_times_shifted_solution(
+      const Stiffness                           &stiffness,
+      const std::vector<dealii::Tensor<1, dim>> &rhs,
+      const std::vector<double>                 &dt_times_mobility,
+      ImplicitSolveInfo                         &info,
+      const double                               tolerance)
+    {
+      using Vector         = std::vector<dealii::Tensor<1, dim>>;
+      const unsigned int n = rhs.size();
+      AssertDimension(dt_times_mobility.size(), n);
+      std::vector<double> shift(n);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          AssertThrow(dt_times_mobility[i] > 0,
+                      dealii::ExcMessage(
+                        "the semi-implicit membrane force needs a positive "
+                        "step and mobility."));
+          shift[i] = 1. / dt_times_mobility[i];
+        }
+      const auto dot = [n](const Vector &a, const Vector &b) {
+        double s = 0;
+        for (unsigned int i = 0; i < n; ++i)
+          s += a[i] * b[i];
+        return s;
+      };
+      Vector       dx(n), r = rhs, p = rhs, q(n);
+      double       rr      = dot(r, r);
+      const double stop_rr = tolerance * tolerance * rr;
+      info                 = ImplicitSolveInfo();
+      info.converged       = rr == 0.;
+      // Exact arithmetic needs at most dim n iterations.
+      for (unsigned int it = 0; it < dim * n + 10 && !info.converged; ++it)
+        {
+          stiffness.vmult(p, q);
+          for (unsigned int i = 0; i < n; ++i)
+            q[i] += shift[i] * p[i];
+          const double alpha = rr / dot(p, q);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              dx[i] += alpha * p[i];
+              r[i] -= alpha * q[i];
+            }
+          const double rr_new = dot(r, r);
+          info.iterations     = it + 1;
+          info.converged      = rr_new <= stop_rr;
+          const double beta   = rr_new / rr;
+          rr                  = rr_new;
+          for (unsigned int i = 0; i < n; ++i)
+            p[i] = r[i] + beta * p[i];
+        }
+      Vector k_dx;
+      stiffness.vmult(dx, k_dx);
+      return k_dx;
+    }
 
     /**
      * The stiffness part of a linearly implicit membrane force: K dX, where
