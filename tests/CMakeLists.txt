@@ -90,6 +90,11 @@ cellfront_script_test(capsule_shear.tank_treading capsule_tank_treading.sh
 # (doc/capsule_shear_3d.md).
 cellfront_script_test(capsule_shear_3d.rp1998 capsule_shear_3d.sh
   cellfront "3D capsule checks: OK")
+# The 3D semi-implicit membrane force on a stiff capsule (Ca = 0.005): at
+# four times the explicit step, D12 within 0.2% of the explicit force's; the
+# same on two ranks (doc/numerics.md, "In 3D").
+cellfront_script_test(capsule_shear_3d.semi_implicit
+  semi_implicit_membrane_3d.sh cellfront "3D semi-implicit membrane checks: OK")
 cellfront_script_test(capsule_shear.bp2000 bp2000_short.sh
   cellfront "B&P checks: OK")
 # Areas of membrane and nucleus kept within 0.1% by the normal correction,

@@ -127,44 +127,36 @@ namespace cellfront
       const bool have_last = last_spread_forces.size() == marker_forces.size();
       step_forces.resize(marker_forces.size());
       unsigned int first = 0;
-      const auto   add
-        = [&](const front::Front<dim>                    &f,
-              const front::MembraneMechanics             &mechanics,
-              const double                                viscosity,
-              const std::vector<front::PointSpring<dim>> &springs) {
-            const unsigned int n                   = f.n_markers();
-            double             reference_perimeter = 0;
-            for (unsigned int k = 0; k < n; ++k)
-              reference_perimeter += f.reference_length(k);
-            const double mobility
-              = reference_perimeter / n
-                / (parameters.mobility_constant * viscosity * finest_cell);
-            const std::vector<double> dt_m(n, dt * mobility);
-            // (diag(1 / (dt m_i)) + K) dX = U^n / m + F + F_bonds - F_last,
-            // and F* = F - K dX.
-            std::vector<Tensor<1, dim>> rhs(n);
-            for (unsigned int i = 0; i < n; ++i)
-              rhs[i] = velocity_n[first + i] * (dt / dt_m[i])
-                       + (have_last ? marker_forces[first + i]
-                                        - last_spread_forces[first + i] :
-                                      Tensor<1, dim>());
-            front::ImplicitSolveInfo          info;
-            const std::vector<Tensor<1, dim>> correction
-              = front::stiffness_times_implicit_displacement(f,
-                                                             *mechanics.law,
-                                                             springs,
-                                                             rhs,
-                                                             dt_m,
-                                                             info);
-            AssertThrow(info.converged,
-                        ExcMessage("the semi-implicit membrane force did not "
-                                   "converge in "
-                                   + std::to_string(info.iterations)
-                                   + " iterations."));
-            for (unsigned int i = 0; i < n; ++i)
-              step_forces[first + i] = marker_forces[first + i] - correction[i];
-            first += n;
-          };
+      const auto   add   = [&](
+                         const front::Front<dim>                    &f,
+                         const front::MembraneMechanics             &mechanics,
+                         const double                                viscosity,
+                         const std::vector<front::PointSpring<dim>> &springs) {
+        const unsigned int n                   = f.n_markers();
+        double             reference_perimeter = 0;
+        for (unsigned int k = 0; k < n; ++k)
+          reference_perimeter += f.reference_length(k);
+        const double mobility
+          = reference_perimeter / n
+            / (parameters.mobility_constant * viscosity * finest_cell);
+        const std::vector<double> dt_m(n, dt * mobility);
+        const auto slice = [first, n](const std::vector<Tensor<1, dim>> &v) {
+          return make_array_view(v.cbegin() + first, v.cbegin() + first + n);
+        };
+        const std::vector<Tensor<1, dim>> forces
+          = front::linearized_front_forces(f,
+                                           *mechanics.law,
+                                           springs,
+                                           slice(velocity_n),
+                                           slice(marker_forces),
+                                           have_last ?
+                                             slice(last_spread_forces) :
+                                             ArrayView<const Tensor<1, dim>>(),
+                                           dt,
+                                           dt_m);
+        std::copy(forces.begin(), forces.end(), step_forces.begin() + first);
+        first += n;
+      };
       for (unsigned int i = 0; i < cell_list.size(); ++i)
         {
           const auto &c = cell_list[i];

@@ -136,41 +136,33 @@ namespace cellfront
       const bool have_last = last_spread_forces.size() == vertex_forces.size();
       step_forces.resize(vertex_forces.size());
       unsigned int first = 0;
-      const auto   add
-        = [&](const front::ElasticSurface &s, const double viscosity) {
-            const unsigned int n = s.membrane.n_vertices();
-            // A point force spread over the kernel moves its vertex by about
-            // F / (mu h): the mobility of the stiff modes is below that.
-            const double dt_m
-              = dt / (parameters.mobility_constant * viscosity * finest_cell);
-            front::SurfaceStiffness stiffness(s.membrane,
-                                              *s.reference,
-                                              *s.law,
-                                              share);
-            stiffness.sum_over_ranks(communicator);
-            std::vector<Tensor<1, 3>> rhs(n);
-            for (unsigned int i = 0; i < n; ++i)
-              rhs[i] = velocity_n[first + i] * (dt / dt_m)
-                       + (have_last ? vertex_forces[first + i]
-                                        - last_spread_forces[first + i] :
-                                      Tensor<1, 3>());
-            front::ImplicitSolveInfo        info;
-            const std::vector<Tensor<1, 3>> correction
-              = front::stiffness_times_shifted_solution<3>(
-                stiffness,
-                rhs,
-                std::vector<double>(n, dt_m),
-                info,
-                1e-10);
-            AssertThrow(info.converged,
-                        ExcMessage("the semi-implicit membrane force did not "
-                                   "converge in "
-                                   + std::to_string(info.iterations)
-                                   + " iterations."));
-            for (unsigned int i = 0; i < n; ++i)
-              step_forces[first + i] = vertex_forces[first + i] - correction[i];
-            first += n;
-          };
+      const auto   add   = [&](const front::ElasticSurface &s,
+                           const double                 viscosity) {
+        const unsigned int n = s.membrane.n_vertices();
+        // A point force spread over the kernel moves its vertex by about
+        // F / (mu h): the mobility of the stiff modes is below that.
+        const double dt_m
+          = dt / (parameters.mobility_constant * viscosity * finest_cell);
+        front::SurfaceStiffness stiffness(s.membrane,
+                                          *s.reference,
+                                          *s.law,
+                                          share);
+        stiffness.sum_over_ranks(communicator);
+        const auto slice = [first, n](const std::vector<Tensor<1, 3>> &v) {
+          return make_array_view(v.cbegin() + first, v.cbegin() + first + n);
+        };
+        const std::vector<Tensor<1, 3>> forces
+          = front::linearized_forces<3>(stiffness,
+                                        slice(velocity_n),
+                                        slice(vertex_forces),
+                                        have_last ?
+                                              slice(last_spread_forces) :
+                                              ArrayView<const Tensor<1, 3>>(),
+                                        dt,
+                                        std::vector<double>(n, dt_m));
+        std::copy(forces.begin(), forces.end(), step_forces.begin() + first);
+        first += n;
+      };
       for (const auto &c : cell_list)
         {
           add(c, viscosities.first);

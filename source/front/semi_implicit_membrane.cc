@@ -99,6 +99,38 @@ namespace cellfront
 
 
 
+    template <int dim>
+    std::vector<Tensor<1, dim>>
+    linearized_front_forces(const Front<dim>                      &front,
+                            const MembraneLaw                     &law,
+                            const std::vector<PointSpring<dim>>   &springs,
+                            const ArrayView<const Tensor<1, dim>> &velocity,
+                            const ArrayView<const Tensor<1, dim>> &forces,
+                            const ArrayView<const Tensor<1, dim>> &last_forces,
+                            const double                           dt,
+                            const std::vector<double> &dt_times_mobility)
+    {
+      AssertDimension(forces.size(), front.n_markers());
+      return linearized_forces<dim>(SegmentStiffness<dim>(front, law, springs),
+                                    velocity,
+                                    forces,
+                                    last_forces,
+                                    dt,
+                                    dt_times_mobility);
+    }
+
+
+
+    template std::vector<Tensor<1, 2>>
+    linearized_front_forces(const Front<2> &,
+                            const MembraneLaw &,
+                            const std::vector<PointSpring<2>> &,
+                            const ArrayView<const Tensor<1, 2>> &,
+                            const ArrayView<const Tensor<1, 2>> &,
+                            const ArrayView<const Tensor<1, 2>> &,
+                            const double,
+                            const std::vector<double> &);
+
     template std::vector<Tensor<1, 2>>
     stiffness_times_implicit_displacement(const Front<2> &,
                                           const MembraneLaw &,

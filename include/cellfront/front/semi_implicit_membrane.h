@@ -1,8 +1,10 @@
 #pragma once
 
+#include <deal.II/base/array_view.h>
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/tensor.h>
 
+#include <string>
 #include <vector>
 
 namespace cellfront
@@ -98,6 +100,51 @@ namespace cellfront
     }
 
     /**
+     * The forces a semi-implicit flow step spreads for one membrane:
+     * F* = F - K dX with (I / (dt m_i) + K) dX = U^n / m + F - F_last
+     * (coupling::ImmersedFronts::forces_for_step(); doc/numerics.md,
+     * "Semi-implicit membrane force"). `velocity`: U^n at the markers,
+     * `forces`: F (elastic, bonds included), `last_forces`: F_last, empty
+     * before the first step (then dX = dt U^n). Throws if the solve does
+     * not converge.
+     */
+    template <int dim, class Stiffness>
+    std::vector<dealii::Tensor<1, dim>>
+    linearized_forces(
+      const Stiffness                                       &stiffness,
+      const dealii::ArrayView<const dealii::Tensor<1, dim>> &velocity,
+      const dealii::ArrayView<const dealii::Tensor<1, dim>> &forces,
+      const dealii::ArrayView<const dealii::Tensor<1, dim>> &last_forces,
+      const double                                           dt,
+      const std::vector<double>                             &dt_times_mobility)
+    {
+      const unsigned int n = forces.size();
+      AssertDimension(velocity.size(), n);
+      AssertDimension(dt_times_mobility.size(), n);
+      Assert((last_forces.size() == 0) || last_forces.size() == n,
+             dealii::ExcDimensionMismatch(last_forces.size(), n));
+      std::vector<dealii::Tensor<1, dim>> rhs(n);
+      for (unsigned int i = 0; i < n; ++i)
+        rhs[i] = velocity[i] * (dt / dt_times_mobility[i])
+                 + ((last_forces.size() == 0) ? dealii::Tensor<1, dim>() :
+                                          forces[i] - last_forces[i]);
+      ImplicitSolveInfo                   info;
+      std::vector<dealii::Tensor<1, dim>> result
+        = stiffness_times_shifted_solution<dim>(stiffness,
+                                                rhs,
+                                                dt_times_mobility,
+                                                info,
+                                                1e-10);
+      AssertThrow(info.converged,
+                  dealii::ExcMessage(
+                    "the semi-implicit membrane force did not converge in "
+                    + std::to_string(info.iterations) + " iterations."));
+      for (unsigned int i = 0; i < n; ++i)
+        result[i] = forces[i] - result[i];
+      return result;
+    }
+
+    /**
      * The stiffness part of a linearly implicit membrane force: K dX, where
      *
      *   (diag(1 / (dt m_i)) + K) dX = b,
@@ -123,6 +170,20 @@ namespace cellfront
      * their stiffness to K (the bonds of the front's microvilli). The
      * system is solved by conjugate gradients to `tolerance` relative to b.
      */
+    /// linearized_forces() for a 2D front with the stiffness of
+    /// stiffness_times_implicit_displacement().
+    template <int dim>
+    std::vector<dealii::Tensor<1, dim>>
+    linearized_front_forces(
+      const Front<dim>                                      &front,
+      const MembraneLaw                                     &law,
+      const std::vector<PointSpring<dim>>                   &springs,
+      const dealii::ArrayView<const dealii::Tensor<1, dim>> &velocity,
+      const dealii::ArrayView<const dealii::Tensor<1, dim>> &forces,
+      const dealii::ArrayView<const dealii::Tensor<1, dim>> &last_forces,
+      const double                                           dt,
+      const std::vector<double>                             &dt_times_mobility);
+
     template <int dim>
     std::vector<dealii::Tensor<1, dim>>
     stiffness_times_implicit_displacement(
