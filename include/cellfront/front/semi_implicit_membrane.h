@@ -127,7 +127,7 @@ namespace cellfront
       for (unsigned int i = 0; i < n; ++i)
         rhs[i] = velocity[i] * (dt / dt_times_mobility[i])
                  + ((last_forces.size() == 0) ? dealii::Tensor<1, dim>() :
-                                          forces[i] - last_forces[i]);
+                                                forces[i] - last_forces[i]);
       ImplicitSolveInfo                   info;
       std::vector<dealii::Tensor<1, dim>> result
         = stiffness_times_shifted_solution<dim>(stiffness,

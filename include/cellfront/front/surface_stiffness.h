@@ -59,12 +59,6 @@ namespace cellfront
       vmult(const std::vector<dealii::Tensor<1, 3>> &v,
             std::vector<dealii::Tensor<1, 3>>       &y) const;
 
-      unsigned int
-      n_vertices() const
-      {
-        return n_vertex;
-      }
-
       /// The number of triangles whose Hessian lost a negative eigenvalue.
       unsigned int
       n_clipped() const;
@@ -78,9 +72,11 @@ namespace cellfront
         dealii::Tensor<2, 6> hessian;
         double               clipped;
       };
-      unsigned int                             n_vertex;
-      std::vector<std::array<unsigned int, 3>> vertices;
-      std::vector<TriangleBlock>               blocks;
+      unsigned int n_vertex;
+      /// The surface's own connectivity (the stiffness lives within one
+      /// step, while the surface's vertices are fixed).
+      const std::vector<std::array<unsigned int, 3>> &vertices;
+      std::vector<TriangleBlock>                      blocks;
     };
   } // namespace front
 } // namespace cellfront
