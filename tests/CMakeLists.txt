@@ -95,6 +95,12 @@ cellfront_script_test(capsule_shear_3d.rp1998 capsule_shear_3d.sh
 # same on two ranks (doc/numerics.md, "In 3D").
 cellfront_script_test(capsule_shear_3d.semi_implicit
   semi_implicit_membrane_3d.sh cellfront "3D semi-implicit membrane checks: OK")
+# The bonds' springs in the 3D semi-implicit force on the coarse 3D onset:
+# their explicit limit at a small step (the largest cluster force within 1%
+# of the explicit bonds'), and at 5 us nearer the small step's than the
+# explicit bonds'.
+cellfront_script_test(detachment_3d.semi_implicit_bonds
+  semi_implicit_bonds_3d.sh cellfront "3D semi-implicit bond checks: OK")
 cellfront_script_test(capsule_shear.bp2000 bp2000_short.sh
   cellfront "B&P checks: OK")
 # Areas of membrane and nucleus kept within 0.1% by the normal correction,
@@ -144,6 +150,8 @@ cellfront_script_test(checkpoint.restart checkpoint_restart.sh
   cellfront "checkpoint checks: OK")
 cellfront_script_test(checkpoint.restart_3d checkpoint_restart_3d.sh
   cellfront "checkpoint checks: OK")
+cellfront_script_test(checkpoint.restart_3d_semi_implicit
+  checkpoint_restart_3d_semi_implicit.sh cellfront "checkpoint checks: OK")
 # Checkpoints are flushed (fsync of every file and the folder before each
 # rename, checked under strace when installed) and versioned: a state.bin
 # of another format, not a checkpoint, or a scene with another dimension,

@@ -27,8 +27,19 @@ scene=${SCENE:-2d}
 # a checkpoint into checkpoint.previous/ before the kill).
 every=4 spread=36
 [ "$scene" = 3d ] && every=8 spread=20
+# FORCE=semi-implicit (checkpoint_restart_3d_semi_implicit.sh): the
+# semi-implicit membrane force with the bonds' springs, whose last spread
+# forces the checkpoint must carry.
 prm() { # output-dir
   cf_checkpoint_scene "$scene" "$1" "$every"
+  if [ "${FORCE:-explicit}" = semi-implicit ]; then
+    cat << PRM
+subsection front coupling
+  set membrane force      = semi-implicit
+  set semi-implicit bonds = true
+end
+PRM
+  fi
 }
 matrix_free_prm() { # output-dir
   prm "$1"

@@ -4,12 +4,14 @@
 // unstressed at the equilibrium density; the force of a shifted cell
 // against hand-computed values, shared by the triangle's vertices without
 // changing the total force or its moment; the bond stiffness that bounds
-// the time step against its closed form; rupture under a lift at the step
-// the bare kinetics predict; the footprint and contact area against the
-// disk.
+// the time step against its closed form; the clusters as springs of the
+// semi-implicit force against central differences of the forces; rupture
+// under a lift at the step the bare kinetics predict; the footprint and
+// contact area against the disk.
 #include <cellfront/adhesion/ligand_wall.h>
 #include <cellfront/adhesion/microvilli.h>
 #include <cellfront/core/units.h>
+#include <cellfront/front/semi_implicit_membrane.h>
 #include <cellfront/front/triangulated_surface.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -157,6 +159,82 @@ main()
     ok &= check("load radius: spread over more vertices", loaded_g > loaded_h);
     ok &= check("load radius: moment within a |F| per cluster of the points'",
                 (moment_g - moment_h).norm() <= (a / m) * total_h.norm());
+
+    // 2c. The bonds as springs for the semi-implicit force (add_springs()):
+    //     with point forces K v = -dF/dX v for any vertex displacement v,
+    //     against central differences of add_forces() (step 1e-4 nm: the
+    //     clusters' own central differences, 1e-4 of the bond length, set
+    //     the error, about 1e-8). With a load radius the spring acts on
+    //     the patch's mean, so it is exact for a translation of the
+    //     membrane (the patch moves with the base), not for any v.
+    const auto minus_jacobian_times = [&](const adhesion::Microvilli<3>   &mv,
+                                          const std::vector<Tensor<1, 3>> &v) {
+      const double          eps   = 1e-13 / m;
+      std::vector<Point<3>> plus  = membrane.positions(),
+                            minus = membrane.positions();
+      for (unsigned int k = 0; k < v.size(); ++k)
+        {
+          plus[k] += eps * v[k];
+          minus[k] -= eps * v[k];
+        }
+      const auto                here = membrane.positions();
+      std::vector<Tensor<1, 3>> fp(v.size()), fm(v.size()), y(v.size());
+      membrane.set_positions(plus);
+      mv.add_forces(membrane, fp.data());
+      membrane.set_positions(minus);
+      mv.add_forces(membrane, fm.data());
+      membrane.set_positions(here);
+      for (unsigned int k = 0; k < v.size(); ++k)
+        y[k] = -(fp[k] - fm[k]) / (2. * eps);
+      return y;
+    };
+    const auto springs_times = [&](const adhesion::Microvilli<3>   &mv,
+                                   const std::vector<Tensor<1, 3>> &v,
+                                   unsigned int                    &n_springs,
+                                   unsigned int                    &n_markers) {
+      std::vector<front::PointSpring<3>> springs;
+      mv.add_springs(membrane, springs);
+      n_springs = springs.size();
+      n_markers = 0;
+      for (const auto &spring : springs)
+        n_markers += spring.markers.size();
+      std::vector<Tensor<1, 3>> y(v.size());
+      front::add_spring_stiffness(springs, v, y);
+      return y;
+    };
+    const auto relative_difference = [](const std::vector<Tensor<1, 3>> &x,
+                                        const std::vector<Tensor<1, 3>> &y) {
+      double d = 0, n = 0;
+      for (unsigned int k = 0; k < x.size(); ++k)
+        {
+          d += (x[k] - y[k]).norm_square();
+          n += y[k].norm_square();
+        }
+      return std::sqrt(d / n);
+    };
+    std::vector<Tensor<1, 3>> wave(membrane.n_vertices()),
+      translation(membrane.n_vertices(), Tensor<1, 3>({0.3, -1., 0.5}));
+    for (unsigned int k = 0; k < wave.size(); ++k)
+      wave[k] = Tensor<1, 3>(
+        {std::cos(0.7 * k), std::sin(1.3 * k), std::cos(2.1 * k + 0.4)});
+    unsigned int n_springs, n_markers;
+    const double point_error = relative_difference(
+      springs_times(microvilli, wave, n_springs, n_markers),
+      minus_jacobian_times(microvilli, wave));
+    std::cout << "springs, point forces: " << n_springs << " on " << n_markers
+              << " vertices" << std::endl;
+    ok &= check("springs: one per bonded cluster, on its triangle's 3 vertices",
+                n_springs == s.bonded && n_markers == 3 * s.bonded);
+    ok &= check("springs, point forces: K v = -dF/dX v (1e-6)",
+                point_error < 1e-6);
+    const double patch_error = relative_difference(
+      springs_times(spread, translation, n_springs, n_markers),
+      minus_jacobian_times(spread, translation));
+    std::cout << "springs, load radius: " << n_springs << " on " << n_markers
+              << " vertex weights" << std::endl;
+    ok &= check("springs, load radius: K t = -dF/dX t for a translation (1e-6)",
+                patch_error < 1e-6 && n_springs == s.bonded
+                  && n_markers > 3 * s.bonded);
     membrane.set_positions(reference);
   }
 

@@ -40,12 +40,13 @@ namespace
     front::add_elastic_forces(f, law, F);
     if (spring)
       {
-        const auto        &x    = f.positions();
-        const Tensor<1, 2> pull = -(
-          spring->stiffness
-          * (spring->wa * x[spring->a] + spring->wb * x[spring->b] - anchor));
-        F[spring->a] += spring->wa * pull;
-        F[spring->b] += spring->wb * pull;
+        const auto &x = f.positions();
+        Point<2>    p;
+        for (const auto &[i, w] : spring->markers)
+          p += w * x[i];
+        const Tensor<1, 2> pull = -(spring->stiffness * (p - anchor));
+        for (const auto &[i, w] : spring->markers)
+          F[i] += w * pull;
       }
     return F;
   }
@@ -66,7 +67,7 @@ main()
   f.set_positions(x);
 
   // A bond-like spring on segment 5, stiffer across than along.
-  front::PointSpring<2> spring{5, 6, 0.7, 0.3, Tensor<2, 2>()};
+  front::PointSpring<2> spring{{{5, 0.7}, {6, 0.3}}, Tensor<2, 2>()};
   spring.stiffness[0][0] = 40.;
   spring.stiffness[1][1] = 90.;
   spring.stiffness[0][1] = spring.stiffness[1][0] = 15.;

@@ -362,64 +362,74 @@ namespace cellfront
 
 
     template <int dim>
+    std::vector<std::pair<unsigned int, double>>
+    Microvilli<dim>::load_weights(const Membrane      &membrane,
+                                  const Microvillus   &m,
+                                  std::vector<double> &vertex_areas) const
+    {
+      if constexpr (dim == 2)
+        {
+          (void)vertex_areas;
+          return {{m.site.segment, 1. - m.site.fraction},
+                  {(m.site.segment + 1) % membrane.n_markers(),
+                   m.site.fraction}};
+        }
+      else
+        {
+          const auto &triangle = membrane.connectivity()[m.site.triangle];
+          std::vector<std::pair<unsigned int, double>> on_triangle;
+          for (unsigned int k = 0; k < 3; ++k)
+            on_triangle.emplace_back(triangle[k], m.site.weights[k]);
+          if (load_radius == 0.)
+            return on_triangle;
+          if (vertex_areas.empty())
+            {
+              vertex_areas.assign(membrane.n_vertices(), 0.);
+              for (unsigned int t = 0; t < membrane.n_triangles(); ++t)
+                for (const unsigned int v : membrane.connectivity()[t])
+                  vertex_areas[v] += membrane.area_normal(t).norm() / 3.;
+            }
+          const Point<dim> b   = front::position(membrane, m.site);
+          const auto      &x   = membrane.positions();
+          double           sum = 0;
+          std::vector<std::pair<unsigned int, double>> patch;
+          for (unsigned int v = 0; v < x.size(); ++v)
+            {
+              const double q
+                = x[v].distance_square(b) / (load_radius * load_radius);
+              if (q < 1.)
+                {
+                  const double w = vertex_areas[v] * (1. - q) * (1. - q);
+                  if (w > 0)
+                    {
+                      patch.emplace_back(v, w);
+                      sum += w;
+                    }
+                }
+            }
+          if (sum == 0.) // no vertex within the radius
+            return on_triangle;
+          for (auto &[v, w] : patch)
+            w /= sum;
+          return patch;
+        }
+    }
+
+
+
+    template <int dim>
     void
     Microvilli<dim>::add_forces(const Membrane &membrane,
                                 Tensor<1, dim> *forces) const
     {
-      std::vector<double> vertex_areas, weights; // with a load radius
-      // In 3D: share f among the vertices of the base's triangle.
-      const auto to_triangle
-        = [&](const Microvillus &m, const Tensor<1, dim> &f) {
-            if constexpr (dim == 3)
-              {
-                const auto &v = membrane.connectivity()[m.site.triangle];
-                for (unsigned int k = 0; k < 3; ++k)
-                  forces[v[k]] += m.site.weights[k] * f;
-              }
-          };
+      std::vector<double> vertex_areas; // with a load radius
       for (const auto &m : microvilli)
         if (m.bonded)
           {
             const Tensor<1, dim> f
               = cluster_force(base(membrane, m), m) / force_unit;
-            if constexpr (dim == 2)
-              {
-                forces[m.site.segment] += (1. - m.site.fraction) * f;
-                forces[(m.site.segment + 1) % membrane.n_markers()]
-                  += m.site.fraction * f;
-              }
-            else if (load_radius == 0.)
-              to_triangle(m, f);
-            else
-              {
-                if (vertex_areas.empty())
-                  {
-                    vertex_areas.assign(membrane.n_vertices(), 0.);
-                    for (unsigned int t = 0; t < membrane.n_triangles(); ++t)
-                      for (const unsigned int v : membrane.connectivity()[t])
-                        vertex_areas[v] += membrane.area_normal(t).norm() / 3.;
-                  }
-                const Point<dim> b   = front::position(membrane, m.site);
-                const auto      &x   = membrane.positions();
-                double           sum = 0;
-                weights.assign(x.size(), 0.);
-                for (unsigned int v = 0; v < x.size(); ++v)
-                  {
-                    const double q
-                      = x[v].distance_square(b) / (load_radius * load_radius);
-                    if (q < 1.)
-                      {
-                        weights[v] = vertex_areas[v] * (1. - q) * (1. - q);
-                        sum += weights[v];
-                      }
-                  }
-                if (sum == 0.) // no vertex within the radius
-                  to_triangle(m, f);
-                else
-                  for (unsigned int v = 0; v < x.size(); ++v)
-                    if (weights[v] > 0)
-                      forces[v] += weights[v] / sum * f;
-              }
+            for (const auto &[v, w] : load_weights(membrane, m, vertex_areas))
+              forces[v] += w * f;
           }
     }
 
@@ -465,22 +475,11 @@ namespace cellfront
       const Membrane                       &membrane,
       std::vector<front::PointSpring<dim>> &springs) const
     {
-      if constexpr (dim == 2)
-        {
-          for (const auto &m : microvilli)
-            if (m.bonded)
-              springs.push_back({m.site.segment,
-                                 (m.site.segment + 1) % membrane.n_markers(),
-                                 1. - m.site.fraction,
-                                 m.site.fraction,
-                                 cluster_stiffness(base(membrane, m), m)});
-        }
-      else
-        {
-          (void)membrane;
-          (void)springs;
-          AssertThrow(false, ExcMessage("semi-implicit bonds are 2D only."));
-        }
+      std::vector<double> vertex_areas; // with a load radius
+      for (const auto &m : microvilli)
+        if (m.bonded)
+          springs.push_back({load_weights(membrane, m, vertex_areas),
+                             cluster_stiffness(base(membrane, m), m)});
     }
 
 

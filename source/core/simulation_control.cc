@@ -88,6 +88,19 @@ namespace cellfront
       this->prm,
       Patterns::Double(0, 1000));
     add_parameter(
+      "semi-implicit bond step factor",
+      semi_implicit_bond_step_factor,
+      "With 'time step = auto' and 'front coupling/semi-implicit bonds': "
+      "the bonds' bound is this factor times the explicit bonds' bound of "
+      "'bond stability constant'. The springs remove the bonds' stability "
+      "limit but not their first-order time error, which this keeps in "
+      "check: in 3D the first rupture comes about 0.5% later per us of step "
+      "(1.7% at the explicit bonds' step of the scene at kappa = 2e-18 J, "
+      "3.7% at twice it; doc/detachment_3d.md, 'Semi-implicit bonds in 3D'). "
+      "0: no bound from the bonds.",
+      this->prm,
+      Patterns::Double(0, 1000));
+    add_parameter(
       "bending stability constant",
       bending_stability,
       "With 'time step = auto' and a bending rigidity in 3D: c in dt <= c "

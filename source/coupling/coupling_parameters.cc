@@ -104,19 +104,28 @@ namespace cellfront
       add_parameter(
         "semi-implicit bonds",
         semi_implicit_bonds,
-        "2D, with 'membrane force = semi-implicit': the bonds' stiffness "
-        "enters "
-        "K too (with the membrane's mobility). Stable at larger steps, but "
-        "the mobility of a bond beside the no-slip wall is smaller than the "
-        "membrane's, and the clusters then lag behind their load: t_c moves "
-        "by 5-9% at 6-8 us in the default scene (doc/benchmarks/"
-        "time_step.md). Off: the bonds stay explicit and 'time step = auto' "
-        "keeps to 'simulation control/bond stability constant'.",
+        "Needs 'membrane force = semi-implicit': each bonded cluster's "
+        "stiffness enters K too, as a spring on the markers that carry its "
+        "force (with the membrane's mobility), and 'time step = auto' takes "
+        "'simulation control/semi-implicit bond step factor' times the "
+        "explicit bonds' bound (0: none). Stable at larger steps, but the mobility of a "
+        "bond beside the no-slip wall is smaller than the membrane's, and "
+        "the clusters then lag behind their load: in 2D t_c moves by 5-9% "
+        "at 6-8 us in the default scene (doc/benchmarks/time_step.md; 3D: "
+        "doc/detachment_3d.md). Off: the bonds stay explicit and 'time step "
+        "= auto' keeps to 'simulation control/bond stability constant'.",
         this->prm);
       parse_parameters_call_back.connect([this]() {
         membrane_force = membrane_force_name == "semi-implicit" ?
                            semi_implicit_force :
                            explicit_force;
+        AssertThrow(!semi_implicit_bonds
+                      || membrane_force == semi_implicit_force,
+                    ExcMessage("front coupling/semi-implicit bonds = true "
+                               "needs front coupling/membrane force = "
+                               "semi-implicit (the bonds' springs enter the "
+                               "membrane's linearized force); with 'explicit' "
+                               "it must be false."));
       });
     }
   } // namespace coupling

@@ -63,15 +63,6 @@ namespace cellfront
 
 
     void
-    FrontSet::prepare_forces(const double dt)
-    {
-      fronts.update_forces(bonds.get());
-      fronts.forces_for_step(dt, bonds.get());
-    }
-
-
-
-    void
     FrontSet::bound_time_step(const double h, const TimeStepBound &bound) const
     {
       const SimulationControl &control = *setup.control;
@@ -86,13 +77,17 @@ namespace cellfront
                                 control.membrane_stability;
       if (stiffest > 0)
         bound(c * mu * h / stiffest, "membrane");
-      // Explicit bonds: dt <= c_b mu0 / k_max.
-      if (bonds && control.bond_stability > 0
-          && !setup.coupling->semi_implicit_bonds)
+      // Explicit bonds: dt <= c_b mu0 / k_max; with their springs in K, a
+      // multiple of it, for accuracy.
+      const double c_b
+        = setup.coupling->semi_implicit_bonds ?
+            control.semi_implicit_bond_step_factor * control.bond_stability :
+            control.bond_stability;
+      if (bonds && c_b > 0)
         {
           const double k = bonds->stiffest_bond(cells());
           if (k > 0)
-            bound(control.bond_stability / k, "bonds");
+            bound(c_b / k, "bonds");
         }
     }
 

@@ -121,7 +121,8 @@ namespace cellfront
 
 
     void
-    ImmersedSurfaces::forces_for_step(const double dt)
+    ImmersedSurfaces::forces_for_step(const double                     dt,
+                                      const adhesion::CellAdhesion<3> *adhesion)
     {
       AssertThrow(force_cache.at_markers(),
                   ExcMessage("update_forces() was not called for these "
@@ -136,8 +137,9 @@ namespace cellfront
       const bool have_last = last_spread_forces.size() == vertex_forces.size();
       step_forces.resize(vertex_forces.size());
       unsigned int first = 0;
-      const auto   add   = [&](const front::ElasticSurface &s,
-                           const double                 viscosity) {
+      const auto   add   = [&](const front::ElasticSurface              &s,
+                           const double                              viscosity,
+                           const std::vector<front::PointSpring<3>> &springs) {
         const unsigned int n = s.membrane.n_vertices();
         // A point force spread over the kernel moves its vertex by about
         // F / (mu h): the mobility of the stiff modes is below that.
@@ -151,23 +153,28 @@ namespace cellfront
         const auto slice = [first, n](const std::vector<Tensor<1, 3>> &v) {
           return make_array_view(v.cbegin() + first, v.cbegin() + first + n);
         };
-        const std::vector<Tensor<1, 3>> forces
-          = front::linearized_forces<3>(stiffness,
-                                        slice(velocity_n),
-                                        slice(vertex_forces),
-                                        have_last ?
-                                              slice(last_spread_forces) :
-                                              ArrayView<const Tensor<1, 3>>(),
-                                        dt,
-                                        std::vector<double>(n, dt_m));
+        const std::vector<Tensor<1, 3>> forces = front::linearized_forces<3>(
+          front::StiffnessWithSprings<3, front::SurfaceStiffness>{stiffness,
+                                                                  springs},
+          slice(velocity_n),
+          slice(vertex_forces),
+          have_last ? slice(last_spread_forces) :
+                          ArrayView<const Tensor<1, 3>>(),
+          dt,
+          std::vector<double>(n, dt_m));
         std::copy(forces.begin(), forces.end(), step_forces.begin() + first);
         first += n;
       };
-      for (const auto &c : cell_list)
+      for (unsigned int i = 0; i < cell_list.size(); ++i)
         {
-          add(c, viscosities.first);
+          const auto &c = cell_list[i];
+          add(c,
+              viscosities.first,
+              adhesion && parameters.semi_implicit_bonds ?
+                adhesion->springs(cell_list, i) :
+                std::vector<front::PointSpring<3>>());
           if (c.nucleus)
-            add(*c.nucleus, viscosities.second);
+            add(*c.nucleus, viscosities.second, {});
         }
     }
 

@@ -72,15 +72,6 @@ namespace cellfront
 
 
     void
-    SurfaceSet::prepare_forces(const double dt)
-    {
-      update_forces();
-      fronts.forces_for_step(dt);
-    }
-
-
-
-    void
     SurfaceSet::bound_time_step(const double         h,
                                 const TimeStepBound &bound) const
     {
@@ -117,14 +108,19 @@ namespace cellfront
           if (c.nucleus)
             bound_membrane(*c.nucleus, mu_nucleus);
         }
-      // A bond is a point spring on the membrane: its force spreads over a
-      // kernel of width ~h, so dt <= c_b mu h / k_max, the 2D bound with the
-      // depth spacing replaced by h.
-      if (bonds && control.bond_stability > 0)
+      // An explicit bond is a point spring on the membrane: its force
+      // spreads over a kernel of width ~h, so dt <= c_b mu h / k_max, the
+      // 2D bound with the depth spacing replaced by h.
+      // With the bonds' springs in K, a multiple of it, for accuracy.
+      const double c_b
+        = setup.coupling->semi_implicit_bonds ?
+            control.semi_implicit_bond_step_factor * control.bond_stability :
+            control.bond_stability;
+      if (bonds && c_b > 0)
         {
           const double k = bonds->stiffest_bond(cells());
           if (k > 0)
-            bound(control.bond_stability * mu * h / k, "bonds");
+            bound(c_b * mu * h / k, "bonds");
         }
     }
 
@@ -302,7 +298,7 @@ namespace cellfront
 
     template <>
     void
-    check_membrane_options<3>(const CouplingParameters           &coupling,
+    check_membrane_options<3>(const CouplingParameters &,
                               const adhesion::AdhesionParameters &adhesion,
                               const bool                          has_cells)
     {
@@ -317,9 +313,6 @@ namespace cellfront
                              + " with dimension = 3: a 3D microvillus is one "
                                "microvillus, there is no depth spacing; it "
                                "must be 0."));
-      AssertThrow(!adhesion.enabled() || !coupling.semi_implicit_bonds,
-                  ExcMessage("front coupling/semi-implicit bonds is 2D only; "
-                             "with dimension = 3 it must be false."));
     }
 
 

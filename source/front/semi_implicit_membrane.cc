@@ -22,14 +22,10 @@ namespace cellfront
       template <int dim>
       struct SegmentStiffness
       {
-        std::vector<Tensor<2, dim>>          blocks;
-        const std::vector<PointSpring<dim>> &springs;
+        std::vector<Tensor<2, dim>> blocks;
 
-        SegmentStiffness(const Front<dim>                    &front,
-                         const MembraneLaw                   &law,
-                         const std::vector<PointSpring<dim>> &springs)
+        SegmentStiffness(const Front<dim> &front, const MembraneLaw &law)
           : blocks(front.n_markers())
-          , springs(springs)
         {
           for (unsigned int k = 0; k < front.n_markers(); ++k)
             {
@@ -61,14 +57,6 @@ namespace cellfront
               y[k] -= f;
               y[next] += f;
             }
-          for (const auto &spring : springs)
-            {
-              const Tensor<1, dim> f
-                = spring.stiffness
-                  * (spring.wa * v[spring.a] + spring.wb * v[spring.b]);
-              y[spring.a] += spring.wa * f;
-              y[spring.b] += spring.wb * f;
-            }
         }
       };
 
@@ -89,8 +77,9 @@ namespace cellfront
     {
       AssertDimension(dt_times_mobility.size(), front.n_markers());
       AssertDimension(rhs.size(), front.n_markers());
+      const SegmentStiffness<dim> elastic(front, law);
       return stiffness_times_shifted_solution<dim>(
-        SegmentStiffness<dim>(front, law, springs),
+        StiffnessWithSprings<dim, SegmentStiffness<dim>>{elastic, springs},
         rhs,
         dt_times_mobility,
         info,
@@ -111,12 +100,14 @@ namespace cellfront
                             const std::vector<double> &dt_times_mobility)
     {
       AssertDimension(forces.size(), front.n_markers());
-      return linearized_forces<dim>(SegmentStiffness<dim>(front, law, springs),
-                                    velocity,
-                                    forces,
-                                    last_forces,
-                                    dt,
-                                    dt_times_mobility);
+      const SegmentStiffness<dim> elastic(front, law);
+      return linearized_forces<dim>(
+        StiffnessWithSprings<dim, SegmentStiffness<dim>>{elastic, springs},
+        velocity,
+        forces,
+        last_forces,
+        dt,
+        dt_times_mobility);
     }
 
 

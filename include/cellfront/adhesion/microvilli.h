@@ -175,7 +175,11 @@ namespace cellfront
       /// The bonded clusters as springs on the membrane's markers: the
       /// stiffness -d(force)/d(base) of each cluster (per unit depth,
       /// solver units, symmetrized and clipped to positive semidefinite),
-      /// for the semi-implicit force (front/semi_implicit_membrane.h). 2D.
+      /// for the semi-implicit force (front/semi_implicit_membrane.h), on
+      /// the markers that carry its force with their weights
+      /// (add_forces()). With a load radius the spring acts on the patch's
+      /// weighted mean, where the force acts at the base: K stays
+      /// symmetric, and the patch moves as one with the base.
       void
       add_springs(const Membrane                       &membrane,
                   std::vector<front::PointSpring<dim>> &springs) const;
@@ -232,6 +236,13 @@ namespace cellfront
         }
       };
 
+      /// The markers that carry a bonded cluster's force, with their
+      /// weights (summing to one): see add_forces(). `vertex_areas`: a
+      /// cache, empty at first, for the load patches.
+      std::vector<std::pair<unsigned int, double>>
+      load_weights(const Membrane      &membrane,
+                   const Microvillus   &m,
+                   std::vector<double> &vertex_areas) const;
       /// The base of a microvillus on the membrane, in metres.
       dealii::Point<dim>
       base(const Membrane &membrane, const Microvillus &m) const;

@@ -26,6 +26,7 @@ namespace cellfront
     double       membrane_stability               = 8.;
     double       semi_implicit_membrane_stability = 16.;
     double       bond_stability                   = 4.5;
+    double       semi_implicit_bond_step_factor   = 1.;
     double       bending_stability                = 2.;
     double       maximum_cfl                      = 0.5;
     double       steady_state_tolerance           = 0.;

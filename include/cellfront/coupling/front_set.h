@@ -27,8 +27,6 @@ namespace cellfront
       n_markers() const override;
 
       void
-      prepare_forces(const double dt) override;
-      void
       bound_time_step(const double         h,
                       const TimeStepBound &bound) const override;
 

@@ -64,6 +64,14 @@ namespace cellfront
       {
         fronts.update_forces(this->bonds.get());
       }
+      /// The forces at X^n, linearized for this dt with 'membrane force =
+      /// semi-implicit' (with the bonds' springs if 'semi-implicit bonds').
+      void
+      prepare_forces(const double dt) override
+      {
+        update_forces();
+        fronts.forces_for_step(dt, this->bonds.get());
+      }
       double
       membrane_energy() const override
       {

@@ -85,11 +85,13 @@ namespace cellfront
       /// ImmersedFronts::forces_for_step(), F* = F - K dX with
       ///   (I / (dt m) + K) dX = U^n / m + F + F_bonds - F_last,
       /// K the membranes' elastic stiffness (front::SurfaceStiffness;
-      /// bending and bonds stay explicit) and m = 1 / (c_m mu h) a vertex's
+      /// bending stays explicit), with the bonds of `adhesion` as springs
+      /// if 'semi-implicit bonds', and m = 1 / (c_m mu h) a vertex's
       /// mobility through the kernel ('semi-implicit mobility constant'
       /// c_m; doc/numerics.md, "Semi-implicit membrane force").
       void
-      forces_for_step(const double dt);
+      forces_for_step(const double                     dt,
+                      const adhesion::CellAdhesion<3> *adhesion = nullptr);
 
       /// Spread the forces onto a momentum right-hand side (not
       /// compressed).

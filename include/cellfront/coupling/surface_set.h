@@ -26,10 +26,6 @@ namespace cellfront
       unsigned long long
       n_markers() const override;
 
-      /// The forces at X^n, linearized for this dt with 'membrane force =
-      /// semi-implicit'.
-      void
-      prepare_forces(const double dt) override;
       void
       bound_time_step(const double         h,
                       const TimeStepBound &bound) const override;

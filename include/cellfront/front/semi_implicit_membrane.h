@@ -5,6 +5,7 @@
 #include <deal.II/base/tensor.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cellfront
@@ -15,16 +16,51 @@ namespace cellfront
     class Front;
     class MembraneLaw;
 
-    /// A spring that ties a point between two markers of a front, x = wa
-    /// x_a + wb x_b, to a fixed point: the force -K (dx) on that point,
-    /// shared between the two markers with the same weights (a bond cluster
-    /// on a membrane segment). K symmetric positive semidefinite.
+    /// A spring that ties a point of a membrane, x = sum_i w_i x_i over
+    /// some of its markers, to a fixed point: the force -K (dx) on that
+    /// point, shared among the same markers with the same weights (a bond
+    /// cluster: two markers of a segment in 2D, a triangle's vertices or a
+    /// load patch in 3D). K symmetric positive semidefinite.
     template <int dim>
     struct PointSpring
     {
-      unsigned int           a, b;
-      double                 wa, wb;
-      dealii::Tensor<2, dim> stiffness;
+      std::vector<std::pair<unsigned int, double>> markers;
+      dealii::Tensor<2, dim>                       stiffness;
+    };
+
+    /// y += the springs' stiffness times v: w_i K sum_j w_j v_j.
+    template <int dim>
+    void
+    add_spring_stiffness(const std::vector<PointSpring<dim>>       &springs,
+                         const std::vector<dealii::Tensor<1, dim>> &v,
+                         std::vector<dealii::Tensor<1, dim>>       &y)
+    {
+      for (const auto &spring : springs)
+        {
+          dealii::Tensor<1, dim> dx;
+          for (const auto &[i, w] : spring.markers)
+            dx += w * v[i];
+          const dealii::Tensor<1, dim> f = spring.stiffness * dx;
+          for (const auto &[i, w] : spring.markers)
+            y[i] += w * f;
+        }
+    }
+
+    /// A membrane's stiffness with the springs of its bonds added, for
+    /// stiffness_times_shifted_solution() and linearized_forces().
+    template <int dim, class Stiffness>
+    struct StiffnessWithSprings
+    {
+      const Stiffness                     &elastic;
+      const std::vector<PointSpring<dim>> &springs;
+
+      void
+      vmult(const std::vector<dealii::Tensor<1, dim>> &v,
+            std::vector<dealii::Tensor<1, dim>>       &y) const
+      {
+        elastic.vmult(v, y);
+        add_spring_stiffness(springs, v, y);
+      }
     };
 
     /// How the linear solve of linearly_implicit_elastic_forces() went.
