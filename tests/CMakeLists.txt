@@ -95,6 +95,10 @@ cellfront_script_test(capsule_shear_3d.rp1998 capsule_shear_3d.sh
 # same on two ranks (doc/numerics.md, "In 3D").
 cellfront_script_test(capsule_shear_3d.semi_implicit
   semi_implicit_membrane_3d.sh cellfront "3D semi-implicit membrane checks: OK")
+# The contact-resolved 3D onset against one level finer: the largest cluster
+# force with 1 and 2 contact levels within 1.5%, converging at first order.
+cellfront_script_test(detachment_3d.contact_zone_convergence
+  contact_zone_convergence_3d.sh cellfront "contact zone convergence checks: OK")
 # The bonds' springs in the 3D semi-implicit force on the coarse 3D onset:
 # their explicit limit at a small step (the largest cluster force within 1%
 # of the explicit bonds'), and at 5 us nearer the small step's than the
