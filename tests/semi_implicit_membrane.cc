@@ -1,5 +1,6 @@
-// The stiffness of the semi-implicit membrane force
-// (front::stiffness_times_implicit_displacement) against central differences
+// The stiffness of the semi-implicit membrane force in 2D
+// (front::SegmentStiffness, with a bond's front::PointSpring, solved by
+// front::stiffness_times_shifted_solution) against central differences
 // of the explicit nodal forces: for a stretched front (every segment in
 // tension, so nothing is clipped) K dX must equal -dF/dX . dX, with and
 // without a bond spring, K dX must sum to zero (K annihilates translations),
@@ -7,6 +8,7 @@
 #include <cellfront/front/front.h>
 #include <cellfront/front/initial_shapes.h>
 #include <cellfront/front/neo_hookean.h>
+#include <cellfront/front/segment_stiffness.h>
 #include <cellfront/front/semi_implicit_membrane.h>
 
 #include <cmath>
@@ -87,15 +89,16 @@ main()
       std::vector<double> dt_m(f.n_markers());
       for (unsigned int i = 0; i < dt_m.size(); ++i)
         dt_m[i] = 0.02 * (1. + 0.5 * std::sin(0.3 * i));
-      front::ImplicitSolveInfo        info;
-      const std::vector<Tensor<1, 2>> k_dx
-        = front::stiffness_times_implicit_displacement(f,
-                                                       law,
-                                                       springs,
-                                                       b,
-                                                       dt_m,
-                                                       info,
-                                                       1e-12);
+      front::ImplicitSolveInfo         info;
+      const front::SegmentStiffness<2> elastic(f, law);
+      const std::vector<Tensor<1, 2>>  k_dx
+        = front::stiffness_times_shifted_solution<2>(
+          front::StiffnessWithSprings<2, front::SegmentStiffness<2>>{elastic,
+                                                                     springs},
+          b,
+          dt_m,
+          info,
+          1e-12);
       ok &= check("conjugate gradients converged" + what, info.converged);
       // dX from the system itself: dX_i = dt m_i (b_i - (K dX)_i).
       std::vector<Tensor<1, 2>> dx(b.size());
@@ -140,13 +143,12 @@ main()
   front::ImplicitSolveInfo        info;
   std::vector<Tensor<1, 2>>       b(g.n_markers(), Tensor<1, 2>({1., -2.}));
   const std::vector<Tensor<1, 2>> k_dx
-    = front::stiffness_times_implicit_displacement(g,
-                                                   law,
-                                                   {},
-                                                   b,
-                                                   std::vector<double>(b.size(),
-                                                                       10.),
-                                                   info);
+    = front::stiffness_times_shifted_solution<2>(
+      front::SegmentStiffness<2>(g, law),
+      b,
+      std::vector<double>(b.size(), 10.),
+      info,
+      1e-10);
   ok &= check("compressed front: converged", info.converged);
   double dx_k_dx = 0;
   for (unsigned int i = 0; i < b.size(); ++i)

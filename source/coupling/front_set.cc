@@ -77,18 +77,8 @@ namespace cellfront
                                 control.membrane_stability;
       if (stiffest > 0)
         bound(c * mu * h / stiffest, "membrane");
-      // Explicit bonds: dt <= c_b mu0 / k_max; with their springs in K, a
-      // multiple of it, for accuracy.
-      const double c_b
-        = setup.coupling->semi_implicit_bonds ?
-            control.semi_implicit_bond_step_factor * control.bond_stability :
-            control.bond_stability;
-      if (bonds && c_b > 0)
-        {
-          const double k = bonds->stiffest_bond(cells());
-          if (k > 0)
-            bound(c_b / k, "bonds");
-        }
+      // Bonds: dt <= c_b mu0 / k_max (mu0 = 1 in solver units).
+      bound_by_bonds(1., bound);
     }
 
 

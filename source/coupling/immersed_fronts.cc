@@ -1,6 +1,7 @@
 #include <cellfront/adhesion/cell_adhesion.h>
 #include <cellfront/coupling/immersed_fronts.h>
 #include <cellfront/front/bending.h>
+#include <cellfront/front/segment_stiffness.h>
 #include <cellfront/front/semi_implicit_membrane.h>
 
 #include <deal.II/base/exceptions.h>
@@ -127,36 +128,37 @@ namespace cellfront
       const bool have_last = last_spread_forces.size() == marker_forces.size();
       step_forces.resize(marker_forces.size());
       unsigned int first = 0;
-      const auto   add   = [&](
-                         const front::Front<dim>                    &f,
-                         const front::MembraneMechanics             &mechanics,
-                         const double                                viscosity,
-                         const std::vector<front::PointSpring<dim>> &springs) {
-        const unsigned int n                   = f.n_markers();
-        double             reference_perimeter = 0;
-        for (unsigned int k = 0; k < n; ++k)
-          reference_perimeter += f.reference_length(k);
-        const double mobility
-          = reference_perimeter / n
-            / (parameters.mobility_constant * viscosity * finest_cell);
-        const std::vector<double> dt_m(n, dt * mobility);
-        const auto slice = [first, n](const std::vector<Tensor<1, dim>> &v) {
-          return make_array_view(v.cbegin() + first, v.cbegin() + first + n);
+      const auto   add =
+        [&](const front::Front<dim>                    &f,
+            const front::MembraneMechanics             &mechanics,
+            const double                                viscosity,
+            const std::vector<front::PointSpring<dim>> &springs) {
+          const unsigned int n                   = f.n_markers();
+          double             reference_perimeter = 0;
+          for (unsigned int k = 0; k < n; ++k)
+            reference_perimeter += f.reference_length(k);
+          const double mobility
+            = reference_perimeter / n
+              / (parameters.mobility_constant * viscosity * finest_cell);
+          const std::vector<double> dt_m(n, dt * mobility);
+          const auto slice = [first, n](const std::vector<Tensor<1, dim>> &v) {
+            return make_array_view(v.cbegin() + first, v.cbegin() + first + n);
+          };
+          const front::SegmentStiffness<dim> elastic(f, *mechanics.law);
+          const std::vector<Tensor<1, dim>>  forces
+            = front::linearized_forces<dim>(
+              front::StiffnessWithSprings<dim, front::SegmentStiffness<dim>>{
+                elastic,
+                springs},
+              slice(velocity_n),
+              slice(marker_forces),
+              have_last ? slice(last_spread_forces) :
+                          ArrayView<const Tensor<1, dim>>(),
+              dt,
+              dt_m);
+          std::copy(forces.begin(), forces.end(), step_forces.begin() + first);
+          first += n;
         };
-        const std::vector<Tensor<1, dim>> forces
-          = front::linearized_front_forces(f,
-                                           *mechanics.law,
-                                           springs,
-                                           slice(velocity_n),
-                                           slice(marker_forces),
-                                           have_last ?
-                                             slice(last_spread_forces) :
-                                             ArrayView<const Tensor<1, dim>>(),
-                                           dt,
-                                           dt_m);
-        std::copy(forces.begin(), forces.end(), step_forces.begin() + first);
-        first += n;
-      };
       for (unsigned int i = 0; i < cell_list.size(); ++i)
         {
           const auto &c = cell_list[i];

@@ -1,3 +1,4 @@
+#include <cellfront/core/simulation_control.h>
 #include <cellfront/core/units.h>
 #include <cellfront/coupling/membrane_set.h>
 
@@ -36,6 +37,25 @@ namespace cellfront
           units);
       update_forces();
       initial_energy = membrane_energy();
+    }
+
+
+
+    template <int dim>
+    void
+    MembraneSet<dim>::bound_by_bonds(const double         scale,
+                                     const TimeStepBound &bound) const
+    {
+      const SimulationControl &control = *setup.control;
+      const double             c_b
+        = setup.coupling->semi_implicit_bonds ?
+            control.semi_implicit_bond_step_factor * control.bond_stability :
+            control.bond_stability;
+      if (!bonds || c_b == 0.)
+        return;
+      const double k = bonds->stiffest_bond(cells());
+      if (k > 0)
+        bound(c_b * scale / k, "bonds");
     }
 
 

@@ -108,20 +108,10 @@ namespace cellfront
           if (c.nucleus)
             bound_membrane(*c.nucleus, mu_nucleus);
         }
-      // An explicit bond is a point spring on the membrane: its force
-      // spreads over a kernel of width ~h, so dt <= c_b mu h / k_max, the
-      // 2D bound with the depth spacing replaced by h.
-      // With the bonds' springs in K, a multiple of it, for accuracy.
-      const double c_b
-        = setup.coupling->semi_implicit_bonds ?
-            control.semi_implicit_bond_step_factor * control.bond_stability :
-            control.bond_stability;
-      if (bonds && c_b > 0)
-        {
-          const double k = bonds->stiffest_bond(cells());
-          if (k > 0)
-            bound(c_b * mu * h / k, "bonds");
-        }
+      // A bond is a point spring on the membrane: its force spreads over a
+      // kernel of width ~h, so dt <= c_b mu h / k_max, the 2D bound with the
+      // depth spacing replaced by h.
+      bound_by_bonds(mu * h, bound);
     }
 
 

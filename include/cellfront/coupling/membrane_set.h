@@ -221,6 +221,14 @@ namespace cellfront
       void
       start_membranes();
 
+      /// The bonds' bound for bound_time_step(): dt <= c_b scale / k_max
+      /// (k_max: the stiffest bonded cluster; scale: mu0 in 2D, mu h in
+      /// 3D), c_b 'bond stability constant', times 'semi-implicit bond
+      /// step factor' when the bonds' springs are in the semi-implicit
+      /// force. Nothing without bonds or with c_b = 0.
+      void
+      bound_by_bonds(const double scale, const TimeStepBound &bound) const;
+
       virtual void
       begin_markers(const VectorType &velocity)
         = 0;

@@ -12,10 +12,6 @@ namespace cellfront
 {
   namespace front
   {
-    template <int dim>
-    class Front;
-    class MembraneLaw;
-
     /// A spring that ties a point of a membrane, x = sum_i w_i x_i over
     /// some of its markers, to a fixed point: the force -K (dx) on that
     /// point, shared among the same markers with the same weights (a bond
@@ -63,7 +59,7 @@ namespace cellfront
       }
     };
 
-    /// How the linear solve of linearly_implicit_elastic_forces() went.
+    /// How the linear solve of stiffness_times_shifted_solution() went.
     struct ImplicitSolveInfo
     {
       unsigned int iterations = 0;
@@ -74,9 +70,9 @@ namespace cellfront
      * K dX with (diag(1 / (dt m_i)) + K) dX = b solved by conjugate
      * gradients from dX = 0 to `tolerance` relative to b, for any
      * symmetric positive semidefinite `stiffness` with
-     * vmult(v, y): y = K v (2D segments, 3D triangles:
-     * front::SurfaceStiffness). The shared step of both dimensions'
-     * semi-implicit membrane force.
+     * vmult(v, y): y = K v (front::SegmentStiffness in 2D,
+     * front::SurfaceStiffness in 3D, either with StiffnessWithSprings).
+     * The shared step of both dimensions' semi-implicit membrane force.
      */
     template <int dim, class Stiffness>
     std::vector<dealii::Tensor<1, dim>>
@@ -141,8 +137,11 @@ namespace cellfront
      * (coupling::ImmersedFronts::forces_for_step(); doc/numerics.md,
      * "Semi-implicit membrane force"). `velocity`: U^n at the markers,
      * `forces`: F (elastic, bonds included), `last_forces`: F_last, empty
-     * before the first step (then dX = dt U^n). Throws if the solve does
-     * not converge.
+     * before the first step (then dX = dt U^n). For a mode of stiffness k
+     * the force seen by the fluid is divided by 1 + dt m k: backward Euler
+     * of the stiff modes, the explicit force where dt m k << 1. K
+     * annihilates translations, so K dX sums to zero. Throws if the solve
+     * does not converge.
      */
     template <int dim, class Stiffness>
     std::vector<dealii::Tensor<1, dim>>
@@ -179,56 +178,5 @@ namespace cellfront
         result[i] = forces[i] - result[i];
       return result;
     }
-
-    /**
-     * The stiffness part of a linearly implicit membrane force: K dX, where
-     *
-     *   (diag(1 / (dt m_i)) + K) dX = b,
-     *
-     * K is the (positive semidefinite part of the) stiffness -dF/dX of the
-     * front's discrete elastic forces F at its current markers, m_i the
-     * mobility of marker i (`dt_times_mobility`: dt m_i) and b the
-     * right-hand side the caller builds. With
-     * b = U / m + (change of the force), dX is the displacement that the
-     * marker velocity U, corrected locally by m for the change of force
-     * that the displacement itself causes, produces in the step, and
-     * F - K dX is the elastic force at the end of the step to first order
-     * (coupling::ImmersedFronts::forces_for_step(); doc/numerics.md,
-     * "Semi-implicit membrane force"). For a mode of stiffness k the force
-     * seen by the fluid is divided by 1 + dt m k: backward Euler of the
-     * stiff modes, the explicit force where dt m k << 1. K annihilates
-     * translations, so K dX sums to zero.
-     *
-     * K is assembled segment by segment from the law's dT/deps (stretching
-     * along the segment) and T / l (the geometric stiffness across it),
-     * each clipped at zero so that K stays semidefinite: a compressed
-     * segment is left explicit. Bending is not included. `springs` add
-     * their stiffness to K (the bonds of the front's microvilli). The
-     * system is solved by conjugate gradients to `tolerance` relative to b.
-     */
-    /// linearized_forces() for a 2D front with the stiffness of
-    /// stiffness_times_implicit_displacement().
-    template <int dim>
-    std::vector<dealii::Tensor<1, dim>>
-    linearized_front_forces(
-      const Front<dim>                                      &front,
-      const MembraneLaw                                     &law,
-      const std::vector<PointSpring<dim>>                   &springs,
-      const dealii::ArrayView<const dealii::Tensor<1, dim>> &velocity,
-      const dealii::ArrayView<const dealii::Tensor<1, dim>> &forces,
-      const dealii::ArrayView<const dealii::Tensor<1, dim>> &last_forces,
-      const double                                           dt,
-      const std::vector<double>                             &dt_times_mobility);
-
-    template <int dim>
-    std::vector<dealii::Tensor<1, dim>>
-    stiffness_times_implicit_displacement(
-      const Front<dim>                          &front,
-      const MembraneLaw                         &law,
-      const std::vector<PointSpring<dim>>       &springs,
-      const std::vector<dealii::Tensor<1, dim>> &rhs,
-      const std::vector<double>                 &dt_times_mobility,
-      ImplicitSolveInfo                         &info,
-      const double                               tolerance = 1e-10);
   } // namespace front
 } // namespace cellfront

@@ -20,7 +20,7 @@ namespace cellfront
      * The semidefinite part of the stiffness K = -dF/dX of a triangulated
      * membrane's elastic vertex forces F (add_surface_elastic_forces()), for
      * the semi-implicit membrane force in 3D: the counterpart of the 2D
-     * segments' stiffness in semi_implicit_membrane.cc.
+     * segments' front::SegmentStiffness.
      *
      * A triangle's energy A0 W depends on its vertices only through its
      * metric g = (e1.e1, e1.e2, e2.e2) (e1, e2 its edges from vertex 0), so
