@@ -10,9 +10,10 @@
 # summary.json. The same on two ranks, resumed on two; and the two-rank
 # checkpoint resumed on one rank (another partition: equal to the solver
 # tolerance, 1e-6 here), from checkpoint.previous/ (as after a kill between
-# the renames of a checkpoint). And on one rank with the matrix-free
-# multigrid momentum preconditioner, which is reused across steps as the AMG
-# is: the resumed run must print the same report to the last digit.
+# the renames of a checkpoint). The scenes' momentum preconditioner, the
+# matrix-free multigrid, is reused across steps: a resumed run on the same
+# ranks must print the same report to the last digit. In 2D also on one rank
+# with AMG on the assembled matrix, the other path, reused in the same way.
 #   checkpoint_restart.sh CELLFRONT SOURCE_DIR
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -41,11 +42,11 @@ end
 PRM
   fi
 }
-matrix_free_prm() { # output-dir
+amg_prm() { # output-dir
   prm "$1"
   cat << PRM
 subsection flow solver
-  set momentum preconditioner = matrix-free multigrid
+  set momentum preconditioner = AMG
 end
 PRM
 }
@@ -123,39 +124,52 @@ same_cells() { # label reference-dir dir
   cf_check "$1: rows of cells.csv that differ from the uninterrupted run's" "$difference" "==" 0
 }
 
-cd "$work"
-# One rank.
-prm "$work/A" > A.prm
-prm "$work/B" > B.prm
-"$exe" A.prm > A.out 2>&1
-kill_after_checkpoint "$work/B" $((1 + RANDOM % spread)) "$exe" B.prm
-resume "1 rank, resumed on 1" B.out "$exe" --resume "$work/B/checkpoint"
-compare "1 rank, resumed on 1" A.out B.out 1e-10
-same_cells "1 rank, resumed on 1" "$work/A" "$work/B"
-same_summary "1 rank, resumed on 1" "$work/A" "$work/B"
+# one_rank_restart LABEL PRM-FUNCTION RUN RESUMED BUILDS COUNT: on one rank,
+# the run RUN uninterrupted and RESUMED killed and resumed, their reports
+# identical. Every checkpoint rebuilds the preconditioner in the
+# uninterrupted run as the resumed run builds it anew; in between it is
+# reused (the report's BUILDS fewer than its COUNT), so the resumed steps
+# repeat the uninterrupted ones only if the checkpoint resets the reuse.
+one_rank_restart() {
+  local label=$1 make_prm=$2 run=$3 resumed=$4 builds_name=$5 count_name=$6
+  local builds count
+  "$make_prm" "$work/$run" > "$run.prm"
+  "$make_prm" "$work/$resumed" > "$resumed.prm"
+  "$exe" "$run.prm" > "$run.out" 2>&1
+  # Both from the run's summary line ("Cycle 0: N steps ...").
+  count=$(grep "^Cycle 0: " "$run.out" | sed -n "s/.* \([0-9]*\) $count_name.*/\1/p" | head -1)
+  builds=$(grep "^Cycle 0: " "$run.out" | sed -n "s/.* \([0-9]*\) $builds_name.*/\1/p" | head -1)
+  cf_check "$label, uninterrupted: $builds_name (fewer than the ${count:-?} $count_name)" "$builds" "<" "${count:-0}"
+  kill_after_checkpoint "$work/$resumed" $((1 + RANDOM % spread)) "$exe" "$resumed.prm"
+  resume "$label, resumed on 1" "$resumed.out" "$exe" --resume "$work/$resumed/checkpoint"
+  compare "$label, resumed on 1" "$run.out" "$resumed.out" 0
+  same_cells "$label, resumed on 1" "$work/$run" "$work/$resumed"
+  same_summary "$label, resumed on 1" "$work/$run" "$work/$resumed"
+}
 
-# One rank, the matrix-free multigrid. Every checkpoint rebuilds its
-# preconditioner in the uninterrupted run as the resumed run builds it anew;
-# in between it is reused (fewer builds than operator setups), so the
-# resumed steps repeat the uninterrupted ones only if the checkpoint resets
-# the reuse.
-matrix_free_prm "$work/M" > M.prm
-matrix_free_prm "$work/N" > N.prm
-"$exe" M.prm > M.out 2>&1
-setups=$(sed -n 's/.* \([0-9]*\) matrix-free momentum operator setups.*/\1/p' M.out)
-builds=$(sed -n 's/.* \([0-9]*\) multigrid builds.*/\1/p' M.out)
-cf_check "matrix-free, uninterrupted: multigrid builds (fewer than the ${setups:-?} operator setups)" "$builds" "<" "${setups:-0}"
-kill_after_checkpoint "$work/N" $((1 + RANDOM % spread)) "$exe" N.prm
-resume "matrix-free, 1 rank, resumed on 1" N.out "$exe" --resume "$work/N/checkpoint"
-compare "matrix-free, 1 rank, resumed on 1" M.out N.out 0
-same_cells "matrix-free, 1 rank, resumed on 1" "$work/M" "$work/N"
-same_summary "matrix-free, 1 rank, resumed on 1" "$work/M" "$work/N"
+cd "$work"
+one_rank_restart "1 rank" prm A B "multigrid builds" "matrix-free momentum operator setups"
+# AMG in 2D only: the 3D scenes differ from the 2D ones in the fronts, not
+# in how the AMG is kept.
+if [ "$scene" = 2d ]; then
+  one_rank_restart "AMG, 1 rank" amg_prm M N "AMG builds" "steps"
+fi
 
 # Two ranks, resumed on two and on one.
 prm "$work/A2" > A2.prm
 prm "$work/B2" > B2.prm
 prm "$work/C1" > C1.prm
 "${cf_mpirun[@]}" -np 2 "$exe" A2.prm > A2.out 2>&1
+if [ "$scene" = 3d ]; then
+  # scene_3d.prm weighs a cell in the kernel's support of the membrane
+  # twice: the rank with fewer cells holds more of those, and both ranks the
+  # same weight, to about a cell's.
+  read -r owned_min owned_max front_min front_max <<< "$(sed -n 's/^Per rank: owned cells min \([0-9]*\), mean [0-9.]*, max \([0-9]*\);.* front min \([0-9]*\), mean [0-9.]*, max \([0-9]*\)$/\1 \2 \3 \4/p' A2.out)"
+  cf_check "2 ranks, weighted partition: owned cells max - min" "$((${owned_max:-0} - ${owned_min:-0}))" ">" 0
+  imbalance=$(awk -v a="${owned_min:-0}" -v b="${owned_max:-0}" -v c="${front_min:-0}" -v d="${front_max:-0}" \
+    'BEGIN { x = a + d; y = b + c; if (x + y == 0) { print 1; exit } printf "%.3g\n", (x > y ? x - y : y - x) / ((x + y) / 2) }')
+  cf_check "2 ranks, weighted partition: relative difference of the ranks' weights (cells + front cells; $owned_min + $front_max and $owned_max + $front_min)" "$imbalance" "<=" 0.02
+fi
 kill_after_checkpoint "$work/B2" $((every + 1 + RANDOM % (spread - every))) "${cf_mpirun[@]}" -np 2 "$exe" B2.prm
 cp -r "$work/B2" "$work/C1"
 # As if killed between the two renames of a checkpoint's commit: the last

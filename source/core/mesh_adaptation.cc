@@ -55,6 +55,18 @@ namespace cellfront
                   "-] (see 'contact levels').",
                   this->prm,
                   Patterns::Double(0));
+    add_parameter(
+      "front cell weight",
+      front_cell_weight,
+      "With type = front band on several ranks: a cell within the kernel's "
+      "support of a front counts as this many cells when the mesh is "
+      "partitioned, for the front's work there (the kernel's sums, the "
+      "material indicator's distances) that the other cells do not have. "
+      "1: every cell counts once. The partition changes the answer only by "
+      "the solvers' tolerance (doc/benchmarks/momentum_multigrid.md, 'The "
+      "partition').",
+      this->prm,
+      Patterns::Double(1, 100));
     add_parameter("refine fraction",
                   refine_fraction,
                   "Fraction of the indicator's total to refine.",

@@ -120,26 +120,22 @@ namespace cellfront
                               const double       margin,
                               const unsigned int minimum_level,
                               const unsigned int maximum_level,
-                              ContactZone        contact)
+                              ContactZone        contact,
+                              const double       front_cell_weight)
       : width(width)
       , margin(margin)
       , minimum_level(minimum_level)
       , maximum_level(maximum_level)
       , contact(std::move(contact))
+      , front_cell_weight(front_cell_weight)
     {}
 
 
 
     template <int dim>
-    std::pair<bool, bool>
-    FrontBand<dim>::mark(parallel::distributed::Triangulation<dim> &tria,
-                         const Fronts                              &cells,
-                         const bool refine_only) const
+    typename FrontBand<dim>::Proximity
+    FrontBand<dim>::proximity(const Fronts &cells) const
     {
-      bool refine = false, any = false;
-      // Is a mesh cell's centre within `reach` of a front? (O(1) per cell,
-      // not O(markers).)
-      std::function<bool(const Point<dim> &, double)> near_front;
       if constexpr (dim == 2)
         {
           // Every front's box and its segments in bins of the band's width.
@@ -155,7 +151,7 @@ namespace cellfront
               fronts->push_back(
                 {f.bounding_box(), front::SegmentGrid(f.positions(), width)});
             });
-          near_front = [fronts](const Point<dim> &centre, const double reach) {
+          return [fronts](const Point<dim> &centre, const double reach) {
             for (const auto &f : *fronts)
               {
                 bool outside = false;
@@ -176,11 +172,71 @@ namespace cellfront
           const double longest = longest_edge(cells);
           auto         bins
             = std::make_shared<PointBins<dim>>(all_markers(cells), width);
-          near_front
-            = [bins, longest](const Point<dim> &centre, const double reach) {
-                return bins->near(centre, reach + 0.5 * longest);
-              };
+          return [bins, longest](const Point<dim> &centre, const double reach) {
+            return bins->near(centre, reach + 0.5 * longest);
+          };
         }
+    }
+
+
+
+    template <int dim>
+    bool
+    FrontBand<dim>::is_front_cell(
+      const typename Triangulation<dim>::cell_iterator &cell) const
+    {
+      // The kernel's support: the band without its margin.
+      return near_front_at_fit
+             && near_front_at_fit(cell->center(),
+                                  width - margin + 0.5 * cell->diameter());
+    }
+
+
+
+    template <int dim>
+    void
+    FrontBand<dim>::weigh_partition(
+      parallel::distributed::Triangulation<dim> &tria)
+    {
+      if (front_cell_weight == 1. || weight_connection.connected())
+        return;
+      // Integer weights: a cell 1000, a front's cell 1000 times the weight.
+      const unsigned int front_cell
+        = static_cast<unsigned int>(std::lround(1000. * front_cell_weight));
+      // A cell to be refined stands for each of its children, a cell to be
+      // coarsened for its parent: both judged by the cell given.
+      weight_connection = tria.signals.weight.connect(
+        [this,
+         front_cell](const typename Triangulation<dim>::cell_iterator &cell,
+                     const typename Triangulation<dim>::CellStatus) {
+          return is_front_cell(cell) ? front_cell : 1000u;
+        });
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    FrontBand<dim>::n_locally_owned_front_cells(
+      const parallel::distributed::Triangulation<dim> &tria) const
+    {
+      unsigned int n = 0;
+      for (const auto &cell : tria.active_cell_iterators())
+        if (cell->is_locally_owned() && is_front_cell(cell))
+          ++n;
+      return n;
+    }
+
+
+
+    template <int dim>
+    std::pair<bool, bool>
+    FrontBand<dim>::mark(parallel::distributed::Triangulation<dim> &tria,
+                         const Fronts                              &cells,
+                         const bool refine_only) const
+    {
+      bool             refine = false, any = false;
+      const Proximity &near_front = near_front_at_fit;
       // The contact zone: within its height of the wall and of a marker
       // near the wall. Both reach half the margin further, as far as the
       // markers may move before the next fit.
@@ -237,7 +293,9 @@ namespace cellfront
                          const std::function<void(bool)> &around_mesh_change,
                          const bool                       refine_only)
     {
+      near_front_at_fit        = proximity(cells);
       const auto [refine, any] = mark(tria, cells, refine_only);
+      weigh_partition(tria);
       if (any)
         {
           tria.prepare_coarsening_and_refinement();
@@ -289,6 +347,26 @@ namespace cellfront
       bool refined = pass(tria, cells, around_mesh_change);
       for (unsigned int level = 0; refined && level < contact.levels; ++level)
         refined = pass(tria, cells, around_mesh_change, true);
+    }
+
+
+
+    template <int dim>
+    void
+    FrontBand<dim>::repartition(
+      parallel::distributed::Triangulation<dim> &tria,
+      const Fronts                              &cells,
+      const std::function<void(bool)>           &around_mesh_change)
+    {
+      if (front_cell_weight == 1.)
+        return;
+      near_front_at_fit = proximity(cells);
+      weigh_partition(tria);
+      if (around_mesh_change)
+        around_mesh_change(true);
+      tria.repartition();
+      if (around_mesh_change)
+        around_mesh_change(false);
     }
 
 

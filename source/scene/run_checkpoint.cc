@@ -155,6 +155,18 @@ namespace cellfront
         }
       triangulation.load(folder + "/mesh");
       solver->deserialize();
+      // The loaded mesh is partitioned by the number of cells; the band may
+      // weigh the fronts' cells (in the uninterrupted run as in the resumed
+      // one, so that both continue on the same partition).
+      if (band)
+        band->repartition(triangulation,
+                          membranes->cells(),
+                          [this](const bool before) {
+                            if (before)
+                              solver->prepare_for_mesh_change();
+                            else
+                              solver->finish_mesh_change();
+                          });
     }
 
 

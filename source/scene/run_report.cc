@@ -99,6 +99,17 @@ namespace cellfront
                                 << corrected.min << ", mean " << corrected.avg
                                 << ", max " << corrected.max;
             }
+          if (band)
+            {
+              const auto front_cells = Utilities::MPI::min_max_avg(
+                static_cast<double>(
+                  band->n_locally_owned_front_cells(triangulation)),
+                comm);
+              scene.verbose_out
+                << "; cells within the kernel's support of a front min "
+                << front_cells.min << ", mean " << front_cells.avg << ", max "
+                << front_cells.max;
+            }
           scene.verbose_out << std::endl;
           timer.print_wall_time_statistics(comm);
         }

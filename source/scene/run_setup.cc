@@ -111,7 +111,8 @@ namespace cellfront
                 margin,
                 scene.adaptation.minimum_level,
                 scene.adaptation.maximum_level,
-                std::move(contact));
+                std::move(contact),
+                scene.adaptation.front_cell_weight);
               band->fit(triangulation, membranes->cells());
             }
         }

@@ -57,6 +57,9 @@ namespace cellfront
     /// file's length unit).
     unsigned int contact_levels = 0;
     double       contact_height = 1.;
+    /// With a front band: in the partition over ranks, a cell within the
+    /// kernel's support of a front counts as this many cells.
+    double front_cell_weight = 1.;
     /// Refuse a scene whose mesh, estimated from its levels before it is
     /// built, would have more degrees of freedom than this.
     double maximum_estimated_dofs = 1e7;

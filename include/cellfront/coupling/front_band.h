@@ -8,6 +8,8 @@
 #include <functional>
 #include <vector>
 
+#include <boost/signals2/connection.hpp>
+
 namespace cellfront
 {
   namespace coupling
@@ -44,11 +46,15 @@ namespace cellfront
 
       /// `width`: half-width of the band around a front (solver units);
       /// `margin`: the part of it beyond the kernel's support.
+      /// `front_cell_weight`: in the partition over ranks, a cell within the
+      /// kernel's support of a front counts as this many cells (1: the
+      /// cells are balanced by number).
       FrontBand(const double       width,
                 const double       margin,
                 const unsigned int minimum_level,
                 const unsigned int maximum_level,
-                ContactZone        contact = {});
+                ContactZone        contact           = {},
+                const double       front_cell_weight = 1.);
 
       /// From any mesh: refine the band to the maximum level (the contact
       /// zone beyond it) and coarsen elsewhere down to the minimum level, one
@@ -67,10 +73,26 @@ namespace cellfront
              const Fronts                                      &cells,
              const std::function<void(bool)> &around_mesh_change);
 
+      /// With `front_cell_weight` > 1: partition the mesh anew, the fronts'
+      /// cells weighed as they are now (a loaded checkpoint's mesh comes
+      /// partitioned by the number of cells).
+      void
+      repartition(
+        dealii::parallel::distributed::Triangulation<dim> &triangulation,
+        const Fronts                                      &cells,
+        const std::function<void(bool)>                   &around_mesh_change);
+
       /// True once a marker has moved by more than half the margin since the
       /// last fit().
       bool
       needs_fit(const Fronts &cells) const;
+
+      /// The locally owned cells within the kernel's support of a front as of
+      /// the last fit (the cells that `front_cell_weight` weighs).
+      unsigned int
+      n_locally_owned_front_cells(
+        const dealii::parallel::distributed::Triangulation<dim> &triangulation)
+        const;
 
       /// Passes of the last fit() (for the benchmarks).
       unsigned int
@@ -96,18 +118,36 @@ namespace cellfront
            const Fronts                                      &cells,
            const std::function<void(bool)> &around_mesh_change,
            const bool                       refine_only = false);
-      /// Set refinement and coarsening flags; returns {any refine flag, any
-      /// flag} over all ranks.
+      /// Set refinement and coarsening flags (the fronts as near_front_at_fit
+      /// has them); returns {any refine flag, any flag} over all ranks.
       std::pair<bool, bool>
       mark(dealii::parallel::distributed::Triangulation<dim> &triangulation,
            const Fronts                                      &cells,
            const bool refine_only) const;
+      /// Is a point within a distance of one of the fronts? (O(1) per point,
+      /// not O(markers).)
+      using Proximity = std::function<bool(const dealii::Point<dim> &, double)>;
+      Proximity
+      proximity(const Fronts &cells) const;
+      /// Is a mesh cell within the kernel's support of a front?
+      bool
+      is_front_cell(
+        const typename dealii::Triangulation<dim>::cell_iterator &cell) const;
+      /// The partition's weight of every cell, for the triangulation's
+      /// `weight` signal (connected once, on the first pass).
+      void
+      weigh_partition(
+        dealii::parallel::distributed::Triangulation<dim> &triangulation);
 
       const double                    width, margin;
       const unsigned int              minimum_level, maximum_level;
       const ContactZone               contact;
+      const double                    front_cell_weight;
       std::vector<dealii::Point<dim>> markers_at_fit;
-      unsigned int                    passes = 0;
+      /// The fronts as of the last pass, for the partition's weights.
+      Proximity                          near_front_at_fit;
+      boost::signals2::scoped_connection weight_connection;
+      unsigned int                       passes = 0;
     };
   } // namespace coupling
 } // namespace cellfront
