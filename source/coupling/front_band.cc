@@ -295,7 +295,6 @@ namespace cellfront
     {
       near_front_at_fit        = proximity(cells);
       const auto [refine, any] = mark(tria, cells, refine_only);
-      weigh_partition(tria);
       if (any)
         {
           tria.prepare_coarsening_and_refinement();
@@ -320,6 +319,7 @@ namespace cellfront
     {
       // Every pass refines the band by one level; stop after the first pass
       // that had nothing left to refine (it coarsened what it could).
+      weigh_partition(tria);
       passes = 0;
       for (unsigned int level = 0; level <= maximum_level + contact.levels;
            ++level)
@@ -353,15 +353,14 @@ namespace cellfront
 
     template <int dim>
     void
-    FrontBand<dim>::repartition(
+    FrontBand<dim>::after_load(
       parallel::distributed::Triangulation<dim> &tria,
       const Fronts                              &cells,
       const std::function<void(bool)>           &around_mesh_change)
     {
+      near_front_at_fit = proximity(cells);
       if (front_cell_weight == 1.)
         return;
-      near_front_at_fit = proximity(cells);
-      weigh_partition(tria);
       if (around_mesh_change)
         around_mesh_change(true);
       tria.repartition();

@@ -83,6 +83,10 @@ namespace cellfront
       /// Move the band with the fronts, or adapt to the flow's error.
       void
       adapt();
+      /// Around every mesh change after the flow is set up: the flow's
+      /// history packed before it (`before`) and unpacked after.
+      void
+      transfer_flow(const bool before);
       void
       write_output(const bool last_good = false);
       /// A step failed and cannot be retried: write the last good state and

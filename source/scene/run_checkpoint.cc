@@ -159,14 +159,11 @@ namespace cellfront
       // weigh the fronts' cells (in the uninterrupted run as in the resumed
       // one, so that both continue on the same partition).
       if (band)
-        band->repartition(triangulation,
-                          membranes->cells(),
-                          [this](const bool before) {
-                            if (before)
-                              solver->prepare_for_mesh_change();
-                            else
-                              solver->finish_mesh_change();
-                          });
+        band->after_load(triangulation,
+                         membranes->cells(),
+                         [this](const bool before) {
+                           transfer_flow(before);
+                         });
     }
 
 

@@ -207,16 +207,14 @@ namespace cellfront
     {
       if (!going_on())
         return;
-      const auto transfer = [this](const bool before) {
-        if (before)
-          solver->prepare_for_mesh_change();
-        else
-          solver->finish_mesh_change();
-      };
       if (band && band->needs_fit(membranes->cells()))
         {
           TimerOutput::Scope scope(timer, "adapt mesh");
-          band->follow(triangulation, membranes->cells(), transfer);
+          band->follow(triangulation,
+                       membranes->cells(),
+                       [this](const bool before) {
+                         transfer_flow(before);
+                       });
         }
       if (scene.adaptation.due(clock.steps()))
         {
@@ -225,15 +223,29 @@ namespace cellfront
           solver->estimate_error(indicators);
           scene.adaptation.mark_cells(triangulation, indicators);
           triangulation.prepare_coarsening_and_refinement();
-          transfer(true);
+          transfer_flow(true);
           triangulation.execute_coarsening_and_refinement();
-          transfer(false);
+          transfer_flow(false);
         }
+    }
+
+    template <int dim>
+    void
+    Scene<dim>::Run::transfer_flow(const bool before)
+    {
+      if (before)
+        solver->prepare_for_mesh_change();
+      else
+        solver->finish_mesh_change();
     }
 
     template bool
     Scene<2>::Run::run();
     template bool
     Scene<3>::Run::run();
+    template void
+    Scene<2>::Run::transfer_flow(const bool);
+    template void
+    Scene<3>::Run::transfer_flow(const bool);
   } // namespace scene
 } // namespace cellfront

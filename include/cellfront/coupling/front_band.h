@@ -73,11 +73,12 @@ namespace cellfront
              const Fronts                                      &cells,
              const std::function<void(bool)> &around_mesh_change);
 
-      /// With `front_cell_weight` > 1: partition the mesh anew, the fronts'
-      /// cells weighed as they are now (a loaded checkpoint's mesh comes
-      /// partitioned by the number of cells).
+      /// After a checkpoint's mesh is loaded: the fronts as they are now
+      /// (what the last fit saw), and with `front_cell_weight` > 1 the mesh
+      /// partitioned anew by them (a loaded mesh comes partitioned by the
+      /// number of cells).
       void
-      repartition(
+      after_load(
         dealii::parallel::distributed::Triangulation<dim> &triangulation,
         const Fronts                                      &cells,
         const std::function<void(bool)>                   &around_mesh_change);
@@ -134,7 +135,7 @@ namespace cellfront
       is_front_cell(
         const typename dealii::Triangulation<dim>::cell_iterator &cell) const;
       /// The partition's weight of every cell, for the triangulation's
-      /// `weight` signal (connected once, on the first pass).
+      /// `weight` signal (connected by fit()).
       void
       weigh_partition(
         dealii::parallel::distributed::Triangulation<dim> &triangulation);
