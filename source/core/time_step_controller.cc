@@ -58,7 +58,12 @@ namespace cellfront
         // step; grow only once the limit allows 'maximum growth'.
         if (n_accepted > 0)
           {
-            if (target < dt)
+            // A limit below the step by less than a relative 1e-6 keeps
+            // it: the limits are maxima of sums over the membranes and the
+            // bonds, whose order (the partition, the build) moves them by
+            // about 1e-12, and a flip on that would cost 10% of the steps
+            // and make the step sequence, and so the run, depend on it.
+            if (target < (1. - limit_tolerance) * dt)
               step = 0.9 * target;
             else if (target >= growth * dt)
               step = growth * dt;

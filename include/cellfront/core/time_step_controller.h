@@ -13,11 +13,11 @@ namespace cellfront
    * step (membrane stiffness, CFL; the constants of the estimates hold the
    * safety), changed in few jumps (each change costs a new momentum matrix
    * and preconditioner): it shrinks to 0.9 of the limit when the limit falls
-   * below it, and grows by 'maximum growth' once the limit allows that much
-   * (variable-step BDF2 stays zero-stable below 1 + sqrt 2); never above
-   * 'maximum time step'. Either way a step that fails a stability check is
-   * retried at half the size, up to 'maximum retries' times, and the run
-   * goes on from there.
+   * below it (by more than round-off), and grows by 'maximum growth' once the
+   * limit allows that much (variable-step BDF2 stays zero-stable below 1 + sqrt
+   * 2); never above 'maximum time step'. Either way a step that fails a
+   * stability check is retried at half the size, up to 'maximum retries' times,
+   * and the run goes on from there.
    */
   class TimeStepController
   {
@@ -94,6 +94,10 @@ namespace cellfront
           fixed_step = fixed;
         }
     }
+
+    /// A limit below the step by less than this (relative) leaves the
+    /// step unchanged: round-off of the limit's sums must not move it.
+    static constexpr double limit_tolerance = 1e-6;
 
   private:
     const bool   is_automatic;
