@@ -207,3 +207,8 @@ cellfront_script_test(capsule_bim.bp2000 capsule_bim_bp2000.sh
 # rupture, half broken, contact at 0.1 ms, the attached fraction) equal to
 # the one recomputed from the members' cells.csv.
 cellfront_script_test(ensemble ensemble.sh cellfront "ensemble checks: OK")
+
+# benchmarks/wall_clearance.py: the lowest membrane vertex of a two-step 3D
+# run lies on the flat contact face; a vertex made below the floor is found.
+cellfront_script_test(wall_clearance wall_clearance.sh
+  cellfront "wall clearance checks: OK")
