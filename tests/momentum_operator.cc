@@ -9,7 +9,10 @@
 // The same with a Poiseuille inlet and a do-nothing outlet instead of the
 // periodic pair (the face term -(mu (grad u)^T n, v) there), refined also at
 // the outlet so that hanging nodes lie on it. The operator's diagonal
-// against the matrix's on the free rows, in every case.
+// against the matrix's on the free rows, in every case. The channels' cells
+// are boxes, on which the operator works at its points in place; in a
+// last case the mesh is bent (y moved by a sine that keeps the walls and the
+// periodic sides in place), so that the general cells' loop is compared too.
 
 #include <cellfront/flow/flow_dofs.h>
 #include <cellfront/flow/momentum_assembler.h>
@@ -20,6 +23,8 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_acceptor.h>
 #include <deal.II/base/timer.h>
+
+#include <deal.II/grid/grid_tools.h>
 
 #include <deal.II/distributed/tria.h>
 
@@ -53,7 +58,8 @@ namespace
   compare(const std::string &name,
           const std::string &parameters,
           typename flow::MaterialModel<dim>::CellFluids (*add_cells)(
-            flow::MaterialModel<dim> &))
+            flow::MaterialModel<dim> &),
+          const bool bent = false)
   {
     const MPI_Comm comm = MPI_COMM_WORLD;
     // The parameter handler is global: forget the entries (and their
@@ -62,6 +68,19 @@ namespace
     cellfront_tests::FlowSetupOf<dim>         setup(parameters.c_str());
     parallel::distributed::Triangulation<dim> triangulation(comm);
     make_channel(setup, triangulation, true);
+    if (bent)
+      {
+        const double length = setup.mesh.length(setup.units);
+        const double height = setup.mesh.height(setup.units);
+        GridTools::transform(
+          [&](const Point<dim> &p) {
+            Point<dim> q = p;
+            q[1] += 0.05 * height * std::sin(numbers::PI * p[0] / length)
+                    * std::sin(numbers::PI * p[1] / height);
+            return q;
+          },
+          triangulation);
+      }
     // The cells' fluids, for as long as this comparison runs.
     typename flow::MaterialModel<dim>::CellFluids cell_fluids;
     if (add_cells)
@@ -231,4 +250,8 @@ main(int argc, char **argv)
   compare<3>("3D, do-nothing outlet, rho and mu functions of x",
              parameters(mesh_3d, functions_3d, do_nothing),
              nullptr);
+  compare<3>("3D, bent cells, rho and mu functions of x",
+             parameters(mesh_3d, functions_3d, periodic),
+             nullptr,
+             true);
 }

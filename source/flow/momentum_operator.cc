@@ -273,11 +273,65 @@ namespace cellfront
     template <int dim>
     template <int degree>
     void
+    MomentumOperator<dim>::apply_points_cartesian(
+      CellEvaluation<degree> &phi,
+      const unsigned int      batch,
+      const unsigned int      first_point) const
+    {
+      // On axis-aligned boxes the inverse Jacobian is diagonal and constant:
+      // the quadrature work in place on the reference values and gradients
+      // (stored [component][direction][point]), without the Tensor copies
+      // of get_gradient() and submit_gradient(), which the compiler keeps
+      // on the stack. The same arithmetic as apply_local()'s loop.
+      constexpr unsigned int n_q = CellEvaluation<degree>::static_n_q_points;
+      const auto             inverse_jacobian = phi.inverse_jacobian(0);
+      core::VectorizedDouble scale[dim];
+      for (unsigned int d = 0; d < dim; ++d)
+        scale[d] = inverse_jacobian[d][d];
+      core::VectorizedDouble *values    = phi.begin_values();
+      core::VectorizedDouble *gradients = phi.begin_gradients();
+      for (unsigned int q = first_point; q < n_q; ++q)
+        {
+          const core::VectorizedDouble JxW  = phi.JxW(q);
+          const core::VectorizedDouble mass = reaction(batch, q) * JxW;
+          const core::VectorizedDouble mu   = viscosity(batch, q) * JxW;
+          for (unsigned int c = 0; c < dim; ++c)
+            values[c * n_q + q] *= mass;
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              core::VectorizedDouble &g_cc = gradients[(c * dim + c) * n_q + q];
+              g_cc = (2. * mu) * (scale[c] * scale[c]) * g_cc;
+              for (unsigned int d = c + 1; d < dim; ++d)
+                {
+                  core::VectorizedDouble &g_cd
+                    = gradients[(c * dim + d) * n_q + q];
+                  core::VectorizedDouble &g_dc
+                    = gradients[(d * dim + c) * n_q + q];
+                  const core::VectorizedDouble symmetric
+                    = mu * (scale[d] * g_cd + scale[c] * g_dc);
+                  g_cd = scale[d] * symmetric;
+                  g_dc = scale[c] * symmetric;
+                }
+            }
+        }
+    }
+
+
+
+    template <int dim>
+    template <int degree>
+    void
     MomentumOperator<dim>::apply_local(CellEvaluation<degree> &phi) const
     {
       const unsigned int batch = phi.get_current_cell_index();
       phi.evaluate(EvaluationFlags::values | EvaluationFlags::gradients);
-      for (unsigned int q = 0; q < phi.n_q_points; ++q)
+      // On boxes all points but the first in place (the first through
+      // FEEvaluation's interface, which marks the fields as submitted for
+      // integrate()'s checks in Debug builds).
+      const bool cartesian
+        = phi.get_cell_type() == internal::MatrixFreeFunctions::cartesian;
+      const unsigned int n_generic = cartesian ? 1 : phi.n_q_points;
+      for (unsigned int q = 0; q < n_generic; ++q)
         {
           const auto grad_u = phi.get_gradient(q);
           phi.submit_value(reaction(batch, q) * phi.get_value(q), q);
@@ -285,6 +339,8 @@ namespace cellfront
                                 * (grad_u + transpose(grad_u)),
                               q);
         }
+      if (cartesian)
+        apply_points_cartesian(phi, batch, n_generic);
       phi.integrate(EvaluationFlags::values | EvaluationFlags::gradients);
     }
 

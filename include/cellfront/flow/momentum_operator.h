@@ -193,6 +193,14 @@ namespace cellfront
       void
       apply_local(CellEvaluation<degree> &phi) const;
 
+      /// apply_local()'s work at the points from `first_point` on, in place,
+      /// where the batch's cells are axis-aligned boxes.
+      template <int degree>
+      void
+      apply_points_cartesian(CellEvaluation<degree> &phi,
+                             const unsigned int      batch,
+                             const unsigned int      first_point) const;
+
       /// The do-nothing face term on one boundary face batch, from phi's
       /// dof values (the cell's) into them; mu from face_viscosity[row].
       template <int degree>
