@@ -56,9 +56,10 @@ namespace cellfront_tests
     tria.refine_global(level);
     const double                             h = 4. / std::pow(2., level);
     cellfront::coupling::IndicatorSetup<dim> setup;
-    setup.triangulation  = &tria;
-    setup.kernel_width   = h / 2;
-    setup.support_radius = h;
+    setup.triangulation   = &tria;
+    setup.kernel_width    = h / 2;
+    setup.support_radius  = h;
+    setup.smoothing_width = h;
     return cellfront::coupling::create_indicator<dim>(name, setup);
   }
 

@@ -48,6 +48,17 @@ namespace cellfront
                     "How rho and mu see the cells. " + indicators<2>().help(),
                     this->prm,
                     Patterns::Selection(indicator_names()));
+      add_parameter(
+        "indicator width factor",
+        indicator_width_factor,
+        "With indicator = smoothed distance: the half-width of its "
+        "transition from cytoplasm to plasma in units of the kernel's support "
+        "radius (1: the kernel's reach, 2 h_e with the cosine kernel), a "
+        "numerical parameter like the kernel's width. Cells beyond the band "
+        "see the transition on their coarser cells when it is wider than "
+        "the band.",
+        this->prm,
+        Patterns::Double(0.25, 4));
       add_parameter("band margin",
                     band_margin,
                     "Finest cells beyond the kernel support kept around every "

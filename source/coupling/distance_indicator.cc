@@ -165,11 +165,13 @@ namespace cellfront
       [[maybe_unused]] const bool smoothed_registered = register_indicator(
         "smoothed distance",
         "a smoothed Heaviside of the signed distance to the front, over "
-        "2 h_e on each side.",
+        "the kernel's support (2 h_e with the cosine kernel) times 'indicator "
+        "width factor' on each side.",
         [](const auto &setup) {
           constexpr int dim = std::decay_t<decltype(setup)>::dimension;
-          return std::make_unique<DistanceIndicator<dim>>(*setup.triangulation,
-                                                          setup.support_radius);
+          return std::make_unique<DistanceIndicator<dim>>(
+            *setup.triangulation,
+            setup.smoothing_width);
         },
         IndicatorRegistry<2>::Default::yes);
 

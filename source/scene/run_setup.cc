@@ -174,8 +174,10 @@ namespace cellfront
       if (scene.material.constant())
         return;
       coupling::IndicatorSetup<dim> setup;
-      setup.triangulation     = &triangulation;
-      setup.support_radius    = membranes->support_radius();
+      setup.triangulation   = &triangulation;
+      setup.support_radius  = membranes->support_radius();
+      setup.smoothing_width = scene.coupling_parameters.indicator_width_factor
+                              * setup.support_radius;
       setup.kernel            = membranes->kernel();
       setup.kernel_width      = membranes->kernel_width();
       setup.quadrature_points = scene.coupling_parameters.quadrature_points;

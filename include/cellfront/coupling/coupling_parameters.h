@@ -21,9 +21,10 @@ namespace cellfront
       double       kernel_width_factor = 1.;
       unsigned int quadrature_points   = 4;
       std::string  indicator;
-      double       band_margin         = 2.;
-      double       maximum_area_change = 0.05;
-      bool         conserve_area       = true;
+      double       indicator_width_factor = 1.;
+      double       band_margin            = 2.;
+      double       maximum_area_change    = 0.05;
+      bool         conserve_area          = true;
 
       /// 'membrane force', parsed once.
       enum MembraneForce

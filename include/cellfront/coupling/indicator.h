@@ -59,6 +59,8 @@ namespace cellfront
       const dealii::Triangulation<dim> *triangulation = nullptr;
       /// Half-width of the regularized delta's support (solver units).
       double support_radius = 0.;
+      /// Half-width of a smoothed indicator's transition (solver units).
+      double smoothing_width = 0.;
       /// The kernel, its width parameter h_e and its quadrature (for an
       /// indicator that spreads; null: the default kernel).
       std::shared_ptr<const DeltaKernel> kernel;
