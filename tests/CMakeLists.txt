@@ -208,6 +208,13 @@ cellfront_script_test(capsule_bim.bp2000 capsule_bim_bp2000.sh
 # the one recomputed from the members' cells.csv.
 cellfront_script_test(ensemble ensemble.sh cellfront "ensemble checks: OK")
 
+# The robustness command (benchmarks/robustness.py) on the same tiny scene
+# over two placements: a variant at the base's own value repeats the base bit
+# for bit, every paired change in the table equals the one recomputed from
+# the variants' members, a misspelt parameter is refused before anything
+# runs, and a resumed finished study runs nothing.
+cellfront_script_test(robustness robustness.sh cellfront "robustness checks: OK")
+
 # benchmarks/wall_clearance.py: the lowest membrane vertex of a two-step 3D
 # run lies on the flat contact face; a vertex made below the floor is found.
 cellfront_script_test(wall_clearance wall_clearance.sh
