@@ -1,6 +1,7 @@
-// front::TriangleGrid against brute force by other methods: on a sphere and
-// on a wavy, non-convex star-shaped surface (an icosphere of 2562 vertices
-// with radius 1 + 0.25 sin(3 theta) cos(2 phi)),
+// front::TriangleGrid against brute force by other methods: on a sphere, on
+// a wavy, non-convex star-shaped surface (an icosphere of 2562 vertices
+// with radius 1 + 0.25 sin(3 theta) cos(2 phi)) and on a tetrahedron (with
+// points by its sharp edges and corners),
 // - the sign must agree everywhere with the generalized winding number
 //   (the solid angle of all triangles, Van Oosterom & Strackee 1983: 4 pi
 //   inside, 0 outside), for 20000 random points and for the points whose
@@ -114,9 +115,22 @@ main()
     wavy.set_positions(x);
   }
 
+  // A tetrahedron, a corner at the centre: across its edges the faces'
+  // normals turn by up to 125 degrees, so that near an edge or a corner one
+  // face's normal can give the wrong sign and only the pseudo-normals (the
+  // edge's, the corner's) give the right one.
+  const front::TriangulatedSurface tetrahedron(
+    {center,
+     center + Point<3>(1., 0., 0.),
+     center + Point<3>(0., 1., 0.),
+     center + Point<3>(0., 0., 1.)},
+    {{{0, 2, 1}}, {{0, 1, 3}}, {{0, 3, 2}}, {{1, 2, 3}}});
+
   bool ok = true;
   const std::vector<std::pair<std::string, const front::TriangulatedSurface *>>
-    surfaces{{"sphere", &sphere}, {"wavy surface", &wavy}};
+    surfaces{{"sphere", &sphere},
+             {"wavy surface", &wavy},
+             {"tetrahedron", &tetrahedron}};
   for (const auto &[name, surface] : surfaces)
     {
       // The points: random ones around the surface, then the degenerate
@@ -126,6 +140,19 @@ main()
       std::uniform_real_distribution<double> u(-1.6, 1.6);
       for (unsigned int i = 0; i < 20000; ++i)
         points.push_back(center + Point<3>(u(random), u(random), u(random)));
+      // By the tetrahedron's edges and corners: 2000 random points within
+      // 0.05 of each.
+      if (surface == &tetrahedron)
+        {
+          std::uniform_real_distribution<double> t(0., 1.), w(-0.05, 0.05);
+          const auto                            &v = surface->positions();
+          for (unsigned int a = 0; a < 4; ++a)
+            for (unsigned int b = a; b < 4; ++b)
+              for (unsigned int i = 0; i < 2000; ++i)
+                points.push_back(
+                  v[a] + t(random) * (v[b] - v[a])
+                  + Tensor<1, 3>({w(random), w(random), w(random)}));
+        }
       const unsigned int n_random = points.size();
       for (const auto &v : surface->positions())
         for (const double dx : {-0.4, 0.3, -2., 2.})
@@ -164,6 +191,11 @@ main()
                 const double d = grid.signed_distance(points[i], reach);
                 if (distance[i] >= 1e-12 && (d < 0) != inside[i])
                   ++(i < n_random ? sign_errors : ray_sign_errors);
+                // A point at the reach to round-off (the tetrahedron's
+                // lattice points lie at 0.5 from its faces) may be counted
+                // on either side of it.
+                if (std::abs(distance[i] - reach) <= 1e-12)
+                  continue;
                 if (distance[i] <= reach)
                   {
                     ++near;

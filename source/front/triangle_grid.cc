@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace cellfront
@@ -47,37 +48,62 @@ namespace cellfront
         return (b[1] - a[1]) * (p[2] - a[2]) - (b[2] - a[2]) * (p[1] - a[1]);
       }
 
+      /// Where on its triangle a closest point lies: at a corner, on an
+      /// edge (corners i -> i + 1 mod 3) or inside.
+      enum class Feature
+      {
+        corner_0,
+        corner_1,
+        corner_2,
+        edge_01,
+        edge_12,
+        edge_20,
+        face
+      };
+
       /// The closest point to p on the triangle a, b, c (Ericson, Real-Time
-      /// Collision Detection, 5.1.5: by the Voronoi region of p).
+      /// Collision Detection, 5.1.5: by the Voronoi region of p), and the
+      /// region's feature.
       Point<3>
       closest_point(const Point<3> &p,
                     const Point<3> &a,
                     const Point<3> &b,
-                    const Point<3> &c)
+                    const Point<3> &c,
+                    Feature        &feature)
       {
         const Tensor<1, 3> ab = b - a, ac = c - a, ap = p - a;
         const double       d1 = ab * ap, d2 = ac * ap;
         if (d1 <= 0 && d2 <= 0)
-          return a;
+          return feature = Feature::corner_0, a;
         const Tensor<1, 3> bp = p - b;
         const double       d3 = ab * bp, d4 = ac * bp;
         if (d3 >= 0 && d4 <= d3)
-          return b;
+          return feature = Feature::corner_1, b;
         const double vc = d1 * d4 - d3 * d2;
         if (vc <= 0 && d1 >= 0 && d3 <= 0)
-          return a + d1 / (d1 - d3) * ab;
+          return feature = Feature::edge_01, a + d1 / (d1 - d3) * ab;
         const Tensor<1, 3> cp = p - c;
         const double       d5 = ab * cp, d6 = ac * cp;
         if (d6 >= 0 && d5 <= d6)
-          return c;
+          return feature = Feature::corner_2, c;
         const double vb = d5 * d2 - d1 * d6;
         if (vb <= 0 && d2 >= 0 && d6 <= 0)
-          return a + d2 / (d2 - d6) * ac;
+          return feature = Feature::edge_20, a + d2 / (d2 - d6) * ac;
         const double va = d3 * d6 - d5 * d4;
         if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-          return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+          return feature = Feature::edge_12,
+                 b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
         const double denominator = 1. / (va + vb + vc);
+        feature                  = Feature::face;
         return a + (vb * denominator) * ab + (vc * denominator) * ac;
+      }
+
+      /// The angle at corner a of the triangle a, b, c.
+      double
+      corner_angle(const Point<3> &a, const Point<3> &b, const Point<3> &c)
+      {
+        const Tensor<1, 3> u = b - a, v = c - a;
+        return std::atan2(cross_product_3d(u, v).norm(), u * v);
       }
     } // namespace
 
@@ -128,6 +154,66 @@ namespace cellfront
                 for (int i = lo[0]; i <= hi[0]; ++i)
                   bins[i + n[0] * (j + n[1] * k)].push_back(t);
               }
+        }
+      compute_pseudo_normals();
+    }
+
+
+
+    void
+    TriangleGrid::compute_pseudo_normals()
+    {
+      // Unit face normals, oriented outward: the triangles' own orientation,
+      // flipped if it encloses a negative volume.
+      double volume = 0.;
+      face_normals.resize(triangles.size());
+      for (unsigned int t = 0; t < triangles.size(); ++t)
+        {
+          const auto        &v = triangles[t];
+          const Tensor<1, 3> n
+            = cross_product_3d(x[v[1]] - x[v[0]], x[v[2]] - x[v[0]]);
+          volume += x[v[0]] * n;
+          const double norm = n.norm();
+          face_normals[t]   = norm > 0 ? n / norm : Tensor<1, 3>();
+        }
+      if (volume < 0)
+        for (auto &n : face_normals)
+          n = -n;
+      // Corners: the angle-weighted sum of the faces around the vertex.
+      // Edges: the sum of the two faces that share it; an edge with another
+      // number of faces (an open or non-manifold surface) gets none, and
+      // its points take the ray test.
+      vertex_normals.assign(x.size(), Tensor<1, 3>());
+      edge_normals.assign(triangles.size(), {});
+      // Every side (triangle, edge) keyed by its edge's vertices, lower
+      // first; sorted, the sides of one edge are neighbours.
+      std::vector<std::array<std::uint64_t, 2>> sides;
+      sides.reserve(3 * triangles.size());
+      for (unsigned int t = 0; t < triangles.size(); ++t)
+        for (unsigned int i = 0; i < 3; ++i)
+          {
+            const unsigned int a = triangles[t][i],
+                               b = triangles[t][(i + 1) % 3],
+                               c = triangles[t][(i + 2) % 3];
+            vertex_normals[a]
+              += corner_angle(x[a], x[b], x[c]) * face_normals[t];
+            sides.push_back(
+              {{(std::uint64_t(std::min(a, b)) << 32) | std::max(a, b),
+                3 * std::uint64_t(t) + i}});
+          }
+      std::sort(sides.begin(), sides.end());
+      for (std::size_t first = 0, next; first < sides.size(); first = next)
+        {
+          for (next = first + 1;
+               next < sides.size() && sides[next][0] == sides[first][0];
+               ++next)
+            ;
+          if (next - first != 2)
+            continue;
+          const std::uint64_t s0 = sides[first][1], s1 = sides[first + 1][1];
+          const Tensor<1, 3>  n = face_normals[s0 / 3] + face_normals[s1 / 3];
+          edge_normals[s0 / 3][s0 % 3] = n;
+          edge_normals[s1 / 3][s1 % 3] = n;
         }
     }
 
@@ -222,9 +308,10 @@ namespace cellfront
     {
       double       min_distance = std::numeric_limits<double>::max();
       unsigned int nearest      = static_cast<unsigned int>(-1);
-      const auto   distance_to  = [&](const unsigned int t) {
+      Feature      feature;
+      const auto   distance_to = [&](const unsigned int t) {
         const auto &v = triangles[t];
-        return p.distance(closest_point(p, x[v[0]], x[v[1]], x[v[2]]));
+        return p.distance(closest_point(p, x[v[0]], x[v[1]], x[v[2]], feature));
       };
       // A triangle within reach is one the bins below hold, so starting
       // from it changes only how many candidates are rejected early.
@@ -262,7 +349,40 @@ namespace cellfront
         hint->nearest
           = min_distance <= reach ? nearest : static_cast<unsigned int>(-1);
       if (!(min_distance <= reach))
-        min_distance = std::max(min_distance, 2. * reach + 1e-300);
+        return inside(p, hint) ? -std::max(min_distance, 2. * reach + 1e-300) :
+                                 std::max(min_distance, 2. * reach + 1e-300);
+      // Within reach, the sign from the nearest triangle: p lies outside
+      // where p - c points along the pseudo-normal of the feature c lies on
+      // (the face's normal, the sum of an edge's two, the angle-weighted sum
+      // at a corner), for a closed surface the sign of the crossing test
+      // (Baerentzen & Aanaes 2005), at one closest point's cost instead of a
+      // ray's. A zero product (p on the surface, or a feature without a
+      // pseudo-normal) takes the ray.
+      const auto    &v = triangles[nearest];
+      const Point<3> closest
+        = closest_point(p, x[v[0]], x[v[1]], x[v[2]], feature);
+      Tensor<1, 3> normal;
+      switch (feature)
+        {
+          case Feature::corner_0:
+          case Feature::corner_1:
+          case Feature::corner_2:
+            normal = vertex_normals[v[static_cast<int>(feature)]];
+            break;
+          case Feature::edge_01:
+          case Feature::edge_12:
+          case Feature::edge_20:
+            normal = edge_normals[nearest][static_cast<int>(feature) - 3];
+            break;
+          case Feature::face:
+            normal = face_normals[nearest];
+            break;
+        }
+      const double side = (p - closest) * normal;
+      if (side > 0)
+        return min_distance;
+      if (side < 0)
+        return -min_distance;
       return inside(p, hint) ? -min_distance : min_distance;
     }
   } // namespace front

@@ -3,7 +3,9 @@
 #include <cellfront/front/triangulated_surface.h>
 
 #include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
 
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -25,7 +27,8 @@ namespace cellfront
      *   ray is counted in exactly one of the triangles that meet there.
      * - The distance exactly when it is at most `reach`, from the triangles
      *   of the bins within `reach` of the point; beyond it, only that it is
-     *   larger.
+     *   larger. Within reach the sign comes from the nearest triangle's
+     *   pseudo-normals instead of the ray (signed_distance()).
      * Build it anew when the vertices move.
      */
     class TriangleGrid
@@ -89,9 +92,15 @@ namespace cellfront
       /// distance to it.
       std::vector<dealii::Point<3>> centroids;
       std::vector<double>           radii;
-      double                        h;
-      dealii::Point<3>              lowest, highest;
-      int                           n[3];
+      /// Outward unit normals of the faces; per vertex the angle-weighted
+      /// sum of its faces'; per triangle and edge (corners i, i + 1 mod 3)
+      /// the sum of the two faces' that share it (zero: none).
+      std::vector<dealii::Tensor<1, 3>>                face_normals;
+      std::vector<dealii::Tensor<1, 3>>                vertex_normals;
+      std::vector<std::array<dealii::Tensor<1, 3>, 3>> edge_normals;
+      double                                           h;
+      dealii::Point<3>                                 lowest, highest;
+      int                                              n[3];
       /// Triangles whose bounding box overlaps bin (i, j, k), at
       /// i + n0 (j + n1 k).
       std::vector<std::vector<unsigned int>> bins;
@@ -100,6 +109,9 @@ namespace cellfront
 
       int
       bin(const unsigned int direction, const double coordinate) const;
+
+      void
+      compute_pseudo_normals();
 
       /// f(t) for every triangle t of the bins that the box p +- extent
       /// overlaps (a triangle in several of them more than once).
