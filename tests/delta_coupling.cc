@@ -4,7 +4,8 @@
 // conserves the total force, interpolation of a linear velocity field and its
 // gradient is exact, and spreading is the adjoint of interpolation (same
 // weights). Once on axis-parallel boxes (the kernel's separable path) and
-// once on bent cells (the general one). (The indicator functions are tested
+// once on bent cells (the general one), and with 2 Gauss points instead of
+// 4 in the refined cells. (The indicator functions are tested
 // in indicators.cc.)
 #include <cellfront/coupling/delta_coupling.h>
 #include <cellfront/front/initial_shapes.h>
@@ -152,16 +153,22 @@ run(const MPI_Comm comm, const bool bent)
   // kernels by name, and the point evaluation.
   using Method   = typename coupling::DeltaCoupling<dim>::Method;
   const double h = dim == 2 ? 4. / 16. : 4. / 8.; // finest cells
+  // "2 points in finer cells": the cells of the refined half (h, half of
+  // 2 h) take 2 Gauss points per direction, the others 4; the front
+  // crosses from one to the other.
   for (const std::string name : {"regularized delta",
                                  "regularized delta, peskin 4-point",
                                  "regularized delta, roma 3-point",
+                                 "regularized delta, 2 points in finer cells",
                                  "point evaluation"})
     {
-      const Method                 method = name == "point evaluation" ?
-                                              Method::point_evaluation :
-                                              Method::regularized_delta;
-      const std::string::size_type comma  = name.find(", ");
-      const auto                   transfer_pointer
+      const Method method = name == "point evaluation" ?
+                              Method::point_evaluation :
+                              Method::regularized_delta;
+      const bool   finer  = name.find("finer cells") != std::string::npos;
+      const std::string::size_type comma
+        = finer ? std::string::npos : name.find(", ");
+      const auto transfer_pointer
         = comma == std::string::npos ?
             std::make_unique<coupling::DeltaCoupling<dim>>(dofs,
                                                            method,
@@ -174,6 +181,8 @@ run(const MPI_Comm comm, const bool bent)
               4,
               coupling::create_delta_kernel(name.substr(comma + 2)));
       coupling::DeltaCoupling<dim> &transfer = *transfer_pointer;
+      if (finer)
+        transfer.set_finer_cell_quadrature(2 * h, 2);
       transfer.reinit(markers);
 
       std::vector<Tensor<1, dim>> U;

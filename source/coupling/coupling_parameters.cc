@@ -43,6 +43,16 @@ namespace cellfront
                     "quadrature.",
                     this->prm,
                     Patterns::Integer(1, 10));
+      add_parameter(
+        "quadrature points in finer cells",
+        finer_cell_quadrature_points,
+        "Gauss points per direction for the kernel quadrature in the cells "
+        "of half the finest band cell or less (the contact zone's, mesh "
+        "adaptation/contact levels), where the kernel, sized by the band's "
+        "cells, spans many cells and 'quadrature points' per cell sample it "
+        "more densely than in the band. 0: 'quadrature points' there too.",
+        this->prm,
+        Patterns::Integer(0, 10));
       add_parameter("indicator",
                     indicator,
                     "How rho and mu see the cells. " + indicators<2>().help(),

@@ -1,4 +1,5 @@
 #include <cellfront/coupling/delta_coupling.h>
+#include <cellfront/coupling/marker_bins.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -12,7 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <unordered_map>
+#include <memory>
 
 namespace cellfront
 {
@@ -22,92 +23,6 @@ namespace cellfront
 
     namespace
     {
-      /// Markers sorted into square (cubic) bins of a given size, to find
-      /// the markers near a cell without looking at all of them.
-      template <int dim>
-      class MarkerBins
-      {
-      public:
-        MarkerBins(const std::vector<Point<dim>> &markers, const double size)
-          : size(size)
-        {
-          for (unsigned int m = 0; m < markers.size(); ++m)
-            {
-              Key k;
-              for (unsigned int d = 0; d < dim; ++d)
-                {
-                  k[d]       = bin(markers[m][d]);
-                  lowest[d]  = m == 0 ? k[d] : std::min(lowest[d], k[d]);
-                  highest[d] = m == 0 ? k[d] : std::max(highest[d], k[d]);
-                }
-              bins[k].push_back(m);
-            }
-        }
-
-        /// Markers in the bins that overlap [lo, hi].
-        template <typename F>
-        void
-        for_each_near(const Point<dim> &lo, const Point<dim> &hi, F f) const
-        {
-          // Only the range of occupied bins: a coarse cell far from the
-          // fronts would otherwise look up every empty bin of its box.
-          if (bins.empty())
-            return;
-          Key first, last;
-          for (unsigned int d = 0; d < dim; ++d)
-            {
-              first[d] = std::max(bin(lo[d]), lowest[d]);
-              last[d]  = std::min(bin(hi[d]), highest[d]);
-              if (first[d] > last[d])
-                return;
-            }
-          // All bins first <= k <= last, the first coordinate fastest.
-          Key k = first;
-          while (true)
-            {
-              const auto it = bins.find(k);
-              if (it != bins.end())
-                for (const unsigned int m : it->second)
-                  f(m);
-              unsigned int d = 0;
-              for (; d < dim; ++d)
-                if (k[d] < last[d])
-                  {
-                    ++k[d];
-                    break;
-                  }
-                else
-                  k[d] = first[d];
-              if (d == dim)
-                return;
-            }
-        }
-
-      private:
-        using Key = std::array<long, dim>;
-        struct Hash
-        {
-          std::size_t
-          operator()(const Key &k) const
-          {
-            std::size_t hash = 0;
-            for (const long i : k)
-              hash = hash * 1000003u ^ std::hash<long>()(i);
-            return hash;
-          }
-        };
-
-        long
-        bin(const double x) const
-        {
-          return static_cast<long>(std::floor(x / size));
-        }
-        double                                                   size;
-        std::unordered_map<Key, std::vector<unsigned int>, Hash> bins;
-        /// The smallest and largest occupied bin in each direction.
-        Key lowest{}, highest{};
-      };
-
       template <int dim>
       std::pair<Point<dim>, Point<dim>>
       cell_box(const typename DoFHandler<dim>::active_cell_iterator &cell,
@@ -184,11 +99,44 @@ namespace cellfront
     {
       const double          radius = support_radius();
       const MarkerBins<dim> bins(X, radius);
-      const QGauss<1>       quadrature_1d(n_quadrature);
-      const QGauss<dim>     quadrature(n_quadrature);
-      FEValues<dim>         fe_values(dofs.get_fe(),
-                              quadrature,
-                              update_quadrature_points | update_JxW_values);
+      // A cell's Gauss rule: n_quadrature points per direction, or
+      // finer_points in the cells finer than the band (entry_quadrature()).
+      // QGauss<dim> is the tensor product of QGauss<1>, the first
+      // coordinate fastest: point q has index grid_index[c][q] along c, and
+      // the point with index i along c and 0 along the others is
+      // grid_point[c][i].
+      struct Rule
+      {
+        Rule(const FiniteElement<dim> &fe, const unsigned int n)
+          : n(n)
+          , quadrature_1d(n)
+          , quadrature(n)
+          , fe_values(fe,
+                      quadrature,
+                      update_quadrature_points | update_JxW_values)
+        {
+          for (unsigned int c = 0, step = 1; c < dim; ++c, step *= n)
+            {
+              for (unsigned int i = 0; i < n; ++i)
+                grid_point[c].push_back(i * step);
+              for (unsigned int q = 0; q < quadrature.size(); ++q)
+                grid_index[c].push_back((q / step) % n);
+            }
+        }
+        const unsigned int                         n;
+        const QGauss<1>                            quadrature_1d;
+        const QGauss<dim>                          quadrature;
+        FEValues<dim>                              fe_values;
+        std::array<std::vector<unsigned int>, dim> grid_index, grid_point;
+      };
+      std::vector<std::unique_ptr<Rule>> rules;
+      const auto rule_of = [&](const unsigned int n) -> Rule & {
+        for (const auto &r : rules)
+          if (r->n == n)
+            return *r;
+        rules.push_back(std::make_unique<Rule>(dofs.get_fe(), n));
+        return *rules.back();
+      };
 
       // Moments of the raw weights per marker: sum w, sum w d, sum w d d^T,
       // d = x_q - X.
@@ -196,19 +144,6 @@ namespace cellfront
       std::vector<double> moments(n_markers * stride, 0.);
       // Each entry's quadrature points, for the offsets of the correction.
       std::vector<std::vector<Point<dim>>> entry_points;
-
-      // QGauss<dim> is the tensor product of QGauss<1>, the first
-      // coordinate fastest: point q has index grid_index[c][q] along c, and
-      // the point with index i along c and 0 along the others is
-      // grid_point[c][i].
-      std::array<std::vector<unsigned int>, dim> grid_index, grid_point;
-      for (unsigned int c = 0, step = 1; c < dim; ++c, step *= n_quadrature)
-        {
-          for (unsigned int i = 0; i < n_quadrature; ++i)
-            grid_point[c].push_back(i * step);
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            grid_index[c].push_back((q / step) % n_quadrature);
-        }
 
       // The raw weights and their moments. The kernel is evaluated in
       // batches (DeltaKernel::values()): one virtual call per marker and
@@ -220,12 +155,7 @@ namespace cellfront
       // On a grid cell: per direction the 1D Gauss weight times the 1D
       // kernel at each coordinate, and the offsets d_c of those coordinates.
       std::array<std::vector<double>, dim> weighted_1d, offset_1d;
-      for (unsigned int c = 0; c < dim; ++c)
-        {
-          weighted_1d[c].resize(n_quadrature);
-          offset_1d[c].resize(n_quadrature);
-        }
-      std::vector<double> raw(quadrature.size());
+      std::vector<double>                  raw;
       for (const auto &cell : dofs.active_cell_iterators())
         if (cell->is_locally_owned())
           {
@@ -244,9 +174,22 @@ namespace cellfront
             if (candidates.empty())
               continue;
 
+            Rule              &rule       = rule_of(entry_quadrature(cell));
+            const unsigned int n_1d       = rule.n;
+            const auto        &quadrature = rule.quadrature;
+            const auto        &grid_index = rule.grid_index;
+            const auto        &grid_point = rule.grid_point;
+            FEValues<dim>     &fe_values  = rule.fe_values;
             fe_values.reinit(cell);
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                weighted_1d[c].resize(n_1d);
+                offset_1d[c].resize(n_1d);
+              }
+            raw.resize(quadrature.size());
             CellEntry entry;
-            entry.cell = cell;
+            entry.cell      = cell;
+            entry.points_1d = n_1d;
             // At most one contribution (a row of n_q weights) per
             // candidate: one allocation per list instead of one per
             // doubling.
@@ -282,19 +225,19 @@ namespace cellfront
                     std::array<double, dim> S0, S1, S2;
                     for (unsigned int c = 0; c < dim; ++c)
                       {
-                        for (unsigned int i = 0; i < n_quadrature; ++i)
+                        for (unsigned int i = 0; i < n_1d; ++i)
                           offset_1d[c][i]
                             = fe_values.quadrature_point(grid_point[c][i])[c]
                               - X[m][c];
                         kernel.values(offset_1d[c].data(),
-                                      n_quadrature,
+                                      n_1d,
                                       h,
                                       weighted_1d[c].data());
                         S0[c] = S1[c] = S2[c] = 0.;
-                        for (unsigned int i = 0; i < n_quadrature; ++i)
+                        for (unsigned int i = 0; i < n_1d; ++i)
                           {
                             const double a = weighted_1d[c][i]
-                              *= quadrature_1d.weight(i);
+                              *= rule.quadrature_1d.weight(i);
                             const double d = offset_1d[c][i];
                             S0[c] += a;
                             S1[c] += a * d;
@@ -401,13 +344,13 @@ namespace cellfront
           for (unsigned int r = 0; r < 1 + dim; ++r)
             correction[m * (1 + dim) + r] = A_inverse(r, 0);
         }
-      const unsigned int n_q = quadrature.size();
       for (unsigned int e = 0; e < entries.size(); ++e)
         for (unsigned int k = 0; k < entries[e].marker.size(); ++k)
           {
-            const unsigned int m = entries[e].marker[k];
-            const double      *c = &correction[m * (1 + dim)];
-            double            *w = &entries[e].weight[k * n_q];
+            const unsigned int n_q = points_per_contribution(entries[e]);
+            const unsigned int m   = entries[e].marker[k];
+            const double      *c   = &correction[m * (1 + dim)];
+            double            *w   = &entries[e].weight[k * n_q];
             for (unsigned int q = 0; q < n_q; ++q)
               {
                 const Point<dim> &x = entry_points[e][q];
@@ -473,19 +416,36 @@ namespace cellfront
     void
     DeltaCoupling<dim>::for_each_entry(const UpdateFlags flags, Body body) const
     {
-      const auto                    &fe = dofs.get_fe();
-      std::unique_ptr<FEValues<dim>> fe_values;
-      if (method == Method::regularized_delta)
-        fe_values = std::make_unique<FEValues<dim>>(fe,
-                                                    QGauss<dim>(n_quadrature),
-                                                    flags);
+      const auto &fe = dofs.get_fe();
+      // Regularized delta: one FEValues per Gauss rule in use.
+      std::vector<std::unique_ptr<FEValues<dim>>> rules;
       for (const auto &entry : entries)
         {
+          FEValues<dim> *fe_values = nullptr;
           if (method == Method::point_evaluation)
-            fe_values = std::make_unique<FEValues<dim>>(fe,
-                                                        Quadrature<dim>(
-                                                          entry.unit_points),
-                                                        flags);
+            {
+              rules.clear();
+              rules.push_back(std::make_unique<FEValues<dim>>(
+                fe,
+                Quadrature<dim>(entry.unit_points),
+                flags));
+              fe_values = rules[0].get();
+            }
+          else
+            {
+              const unsigned int n_q = points_per_contribution(entry);
+              for (const auto &r : rules)
+                if (r->n_quadrature_points == n_q)
+                  fe_values = r.get();
+              if (!fe_values)
+                {
+                  rules.push_back(std::make_unique<FEValues<dim>>(
+                    fe,
+                    QGauss<dim>(entry.points_1d),
+                    flags));
+                  fe_values = rules.back().get();
+                }
+            }
           fe_values->reinit(entry.cell);
           body(entry, *fe_values);
         }
@@ -495,11 +455,39 @@ namespace cellfront
 
     template <int dim>
     unsigned int
-    DeltaCoupling<dim>::points_per_contribution() const
+    DeltaCoupling<dim>::points_per_contribution(const CellEntry &entry) const
     {
       return method == Method::regularized_delta ?
-               Utilities::fixed_power<dim>(n_quadrature) :
+               Utilities::pow(entry.points_1d, dim) :
                1;
+    }
+
+
+
+    template <int dim>
+    void
+    DeltaCoupling<dim>::set_finer_cell_quadrature(const double       cell_size,
+                                                  const unsigned int points)
+    {
+      AssertThrow(points <= 10,
+                  ExcMessage("Gauss points per direction: at most 10."));
+      finer_than   = cell_size;
+      finer_points = points;
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    DeltaCoupling<dim>::entry_quadrature(
+      const typename DoFHandler<dim>::active_cell_iterator &cell) const
+    {
+      // A cell of half the given size or less (its diameter against the
+      // given size's cube's, with room for round-off).
+      const double cube_diameter = finer_than * std::sqrt(double(dim));
+      return finer_points > 0 && cell->diameter() < 0.75 * cube_diameter ?
+               finer_points :
+               n_quadrature;
     }
 
 
@@ -516,12 +504,12 @@ namespace cellfront
       // operations per cell instead of contributions x n_dofs (a 3D cell near
       // the membrane carries thousands of contributions).
       std::vector<double> sums(n_markers * values_per_marker, 0.);
-      const unsigned int  n_weights = points_per_contribution();
       Vector<double>      local(dofs.get_fe().n_dofs_per_cell());
       std::vector<double> at;
       for_each_entry(
         flags,
         [&](const CellEntry &entry, const FEValues<dim> &fe_values) {
+          const unsigned int n_weights = points_per_contribution(entry);
           entry.cell->get_dof_values(vector, local);
           at.assign(fe_values.n_quadrature_points * values_per_marker, 0.);
           at_points(fe_values, local, at.data());
@@ -613,14 +601,14 @@ namespace cellfront
       // As sum_over_contributions, the other way round: the weighted vectors
       // summed per evaluation point first, then tested once per point.
       AssertDimension(vectors.size(), n_markers);
-      const unsigned int n_weights = points_per_contribution();
-      const auto        &fe        = dofs.get_fe();
-      Vector<double>     cell_rhs(fe.n_dofs_per_cell());
+      const auto                          &fe = dofs.get_fe();
+      Vector<double>                       cell_rhs(fe.n_dofs_per_cell());
       std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
       std::vector<Tensor<1, dim>>          at;
       for_each_entry(
         flags,
         [&](const CellEntry &entry, const FEValues<dim> &fe_values) {
+          const unsigned int n_weights = points_per_contribution(entry);
           at.assign(fe_values.n_quadrature_points, Tensor<1, dim>());
           for (unsigned int k = 0; k < entry.marker.size(); ++k)
             {

@@ -41,7 +41,11 @@ namespace cellfront
           delta_kernel))
       , finest_cell(finest_cell)
       , viscosities(viscosities)
-    {}
+    {
+      coupling->set_finer_cell_quadrature(
+        finest_cell,
+        parameters.finer_cell_quadrature_points);
+    }
 
 
 

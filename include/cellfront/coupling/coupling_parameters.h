@@ -18,8 +18,9 @@ namespace cellfront
       std::string method = "regularized delta";
       /// The default: the one that registered as such.
       std::string  kernel;
-      double       kernel_width_factor = 1.;
-      unsigned int quadrature_points   = 4;
+      double       kernel_width_factor          = 1.;
+      unsigned int quadrature_points            = 4;
+      unsigned int finer_cell_quadrature_points = 0;
       std::string  indicator;
       double       indicator_width_factor = 1.;
       double       band_margin            = 2.;

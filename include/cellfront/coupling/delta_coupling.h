@@ -70,6 +70,15 @@ namespace cellfront
                     const double                   kernel_width,
                     const unsigned int             quadrature_points);
 
+      /// Regularized delta: sample the kernel with `points` Gauss points
+      /// per direction, instead of the constructor's, in the cells of half
+      /// `cell_size` or less (the contact zone's, finer than the front
+      /// band's `cell_size`), where the kernel spans many cells; 0: the same
+      /// everywhere. Takes effect at the next reinit().
+      void
+      set_finer_cell_quadrature(const double       cell_size,
+                                const unsigned int points);
+
       /// Weights for these marker positions (all fronts concatenated).
       void
       reinit(const std::vector<dealii::Point<dim>> &markers);
@@ -137,6 +146,8 @@ namespace cellfront
         std::vector<unsigned int>       marker;
         std::vector<double>             weight;
         std::vector<dealii::Point<dim>> unit_points;
+        /// Regularized delta: the Gauss points per direction of the cell.
+        unsigned int points_1d = 0;
       };
 
       /// Call body(entry, fe_values) for every cell entry, fe_values
@@ -146,9 +157,15 @@ namespace cellfront
       void
       for_each_entry(const dealii::UpdateFlags flags, Body body) const;
 
-      /// The weights of a contribution: n_q (regularized delta) or 1.
+      /// The weights of a contribution of `entry`: its cell's n_q
+      /// (regularized delta) or 1.
       unsigned int
-      points_per_contribution() const;
+      points_per_contribution(const CellEntry &entry) const;
+      /// The Gauss points per direction for `cell`.
+      unsigned int
+      entry_quadrature(
+        const typename dealii::DoFHandler<dim>::active_cell_iterator &cell)
+        const;
       /// The evaluation point of contribution k's first weight.
       unsigned int
       first_point_of(const unsigned int k) const
@@ -188,7 +205,9 @@ namespace cellfront
       const double                             h;
       const std::shared_ptr<const DeltaKernel> delta_kernel;
       const unsigned int                       n_quadrature;
-      unsigned int                             n_markers = 0;
+      double                                   finer_than   = 0.;
+      unsigned int                             finer_points = 0;
+      unsigned int                             n_markers    = 0;
       std::vector<CellEntry>                   entries;
     };
   } // namespace coupling
