@@ -15,25 +15,7 @@ cf_setup "$@"
 cd "$work"
 
 cf_scene tiny prm/detachment.prm <<PRM
-subsection units
-  set shear rate = 20000
-end
-subsection mesh adaptation
-  set maximum level = 3
-end
-subsection cells
-  set number of markers = 128
-end
-subsection adhesion
-  set number of microvilli = 30
-  set reverse rate         = 40000
-end
-subsection simulation control
-  set time step             = 5e-6
-  set end time              = 0.32e-3
-  set stop after detachment = 0.02e-3
-  set verbosity             = normal
-end
+include $src/tests/tiny_detachment.prm
 PRM
 robustness=(/usr/bin/python3 "$src/benchmarks/robustness.py")
 
