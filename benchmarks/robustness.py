@@ -186,11 +186,7 @@ def create(a, default_exe):
              "members": [f"member-{k:0{width}d}" for k in range(len(rotations))], "variants": [], "exe": exe,
              "limit_percent": a.limit, "contact_time": a.contact_time, "checkpoint_minutes": a.checkpoint_minutes,
              "created": time.strftime("%Y-%m-%d %H:%M:%S")}
-    # Checked before the folder is made.
-    entries = ensemble.scene_entries(scene)
-    defaults = program_defaults(exe, entries.get("dimension", "2"))
-    for text in a.vary:
-        parse_variation(text, defaults, entries.get("dimension", "2"))
+    # add_variants() checks every --vary before it makes a folder.
     add_variants(folder, study, a.vary, exe)
     return folder, study, exe
 

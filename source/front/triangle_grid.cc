@@ -308,20 +308,24 @@ namespace cellfront
     {
       double       min_distance = std::numeric_limits<double>::max();
       unsigned int nearest      = static_cast<unsigned int>(-1);
-      Feature      feature;
-      const auto   distance_to = [&](const unsigned int t) {
+      // The nearest triangle's closest point and its feature, for the sign.
+      Point<3>   closest;
+      Feature    feature, nearest_feature = Feature::face;
+      const auto distance_to = [&](const unsigned int t, Point<3> &c) {
         const auto &v = triangles[t];
-        return p.distance(closest_point(p, x[v[0]], x[v[1]], x[v[2]], feature));
+        c             = closest_point(p, x[v[0]], x[v[1]], x[v[2]], feature);
+        return p.distance(c);
       };
       // A triangle within reach is one the bins below hold, so starting
       // from it changes only how many candidates are rejected early.
       if (hint && hint->nearest < triangles.size())
         {
-          const double d = distance_to(hint->nearest);
+          const double d = distance_to(hint->nearest, closest);
           if (d <= reach)
             {
-              min_distance = d;
-              nearest      = hint->nearest;
+              min_distance    = d;
+              nearest         = hint->nearest;
+              nearest_feature = feature;
             }
         }
       const auto consider = [&](const unsigned int t) {
@@ -330,11 +334,14 @@ namespace cellfront
         const double bound = std::min(min_distance, reach) + radii[t];
         if (t == nearest || p.distance_square(centroids[t]) > bound * bound)
           return;
-        const double d = distance_to(t);
+        Point<3>     c;
+        const double d = distance_to(t, c);
         if (d < min_distance)
           {
-            min_distance = d;
-            nearest      = t;
+            min_distance    = d;
+            nearest         = t;
+            nearest_feature = feature;
+            closest         = c;
           }
       };
       bool near = true;
@@ -355,24 +362,23 @@ namespace cellfront
       // where p - c points along the pseudo-normal of the feature c lies on
       // (the face's normal, the sum of an edge's two, the angle-weighted sum
       // at a corner), for a closed surface the sign of the crossing test
-      // (Baerentzen & Aanaes 2005), at one closest point's cost instead of a
-      // ray's. A zero product (p on the surface, or a feature without a
+      // (Baerentzen & Aanaes 2005), at no cost beyond the distance's instead
+      // of a ray's. A zero product (p on the surface, or a feature without a
       // pseudo-normal) takes the ray.
-      const auto    &v = triangles[nearest];
-      const Point<3> closest
-        = closest_point(p, x[v[0]], x[v[1]], x[v[2]], feature);
+      const auto  &v = triangles[nearest];
       Tensor<1, 3> normal;
-      switch (feature)
+      switch (nearest_feature)
         {
           case Feature::corner_0:
           case Feature::corner_1:
           case Feature::corner_2:
-            normal = vertex_normals[v[static_cast<int>(feature)]];
+            normal = vertex_normals[v[static_cast<int>(nearest_feature)]];
             break;
           case Feature::edge_01:
           case Feature::edge_12:
           case Feature::edge_20:
-            normal = edge_normals[nearest][static_cast<int>(feature) - 3];
+            normal
+              = edge_normals[nearest][static_cast<int>(nearest_feature) - 3];
             break;
           case Feature::face:
             normal = face_normals[nearest];
